@@ -75,7 +75,7 @@ pub fn cubemap<T: Real>(
         size,
         channels,
     };
-    accumulate_texels(lmax, out, &source);
+    accumulate_texels(lmax, channels, out, &source);
     Ok(())
 }
 

@@ -6,7 +6,7 @@
 //! rounding) and a constant image projects exactly; sums are accumulated in f64.
 
 use super::rows;
-use super::texels::ACCUMULATORS;
+use super::sink;
 #[cfg(test)]
 use super::texels::{TexelSource, nonzero};
 use crate::error::{Error, prefix, prefix_mut};
@@ -104,39 +104,17 @@ pub fn equirect_into<'a, T: Real>(
     out: impl FnOnce(usize) -> Result<&'a mut [T], Error>,
 ) -> Result<(), Error> {
     let (pixels, outputs) = equirect_geometry(lmax, width, height, pixels, channels)?;
-    let image = rows::Image {
+    if !pixels.iter().all(|p| p.is_finite()) {
+        return Err(Error::NonFinite);
+    }
+    let out = prefix_mut(out(outputs)?, outputs)?;
+    let mut image = rows::Image {
         pixels,
         width,
         height,
         channels,
     };
-    let all_finite = || pixels.iter().all(|p| p.is_finite());
-    if outputs <= ACCUMULATORS {
-        // One pass: the row sums see every pixel, so they check finiteness for free (an
-        // explicit look only when they are not finite, which overflow can also cause).
-        let mut acc = [0.0f64; ACCUMULATORS];
-        let acc = acc.get_mut(..outputs).unwrap_or(&mut []);
-        if !rows::accumulate(lmax, image, 0, acc) && !all_finite() {
-            return Err(Error::NonFinite);
-        }
-        let out = prefix_mut(out(outputs)?, outputs)?;
-        for (o, a) in out.iter_mut().zip(acc.iter()) {
-            *o = T::from_f64(*a);
-        }
-        return Ok(());
-    }
-    if !all_finite() {
-        return Err(Error::NonFinite);
-    }
-    let out = prefix_mut(out(outputs)?, outputs)?;
-    for (pass, chunk) in out.chunks_mut(ACCUMULATORS).enumerate() {
-        let mut acc = [0.0f64; ACCUMULATORS];
-        let acc = acc.get_mut(..chunk.len()).unwrap_or(&mut []);
-        rows::accumulate(lmax, image, pass * ACCUMULATORS, acc);
-        for (o, a) in chunk.iter_mut().zip(acc.iter()) {
-            *o = T::from_f64(*a);
-        }
-    }
+    sink::run(lmax, channels, out, &mut image);
     Ok(())
 }
 

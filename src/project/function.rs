@@ -1,8 +1,8 @@
 //! Projection of a function given as a callback, by a product rule exact for the band
 //! limit: Gauss-Legendre nodes in `z = cos t` times a uniform rule in `p`.
 
-use super::texels::ACCUMULATORS;
-use crate::basis::recurrence::real_basis_with;
+use super::ring::Ring;
+use super::sink::{self, Block, Produce, Sink};
 use crate::error::{Error, prefix_mut};
 use crate::index::checked_count;
 use crate::real::Real;
@@ -53,48 +53,140 @@ pub fn function_into<'a, T: Real>(
     if nodes == 0 || nodes > (1 << 24) {
         return Err(Error::Domain);
     }
-    let nphi = 2 * nodes;
-    let dphi = core::f64::consts::PI / nodes as f64;
-    // One pass: the outputs q0..q1 (at most ACCUMULATORS of them) accumulated in f64 into
-    // the one accumulator array (no copies of it on the stack).
-    let mut pass = |q0: usize, q1: usize, acc: &mut [f64; ACCUMULATORS]| -> Result<(), Error> {
-        acc.fill(0.0);
-        let l_hi = (q1 - 1).isqrt();
+    // Every value checked before anything is written.
+    let mut bad = false;
+    for i in 0..nodes {
+        let Some((z, _)) = crate::quadrature::gauss_legendre(nodes, i) else {
+            continue;
+        };
+        let s = libm::sqrt((1.0 - z) * (1.0 + z));
+        ring_points(nodes, z, s, |_, dirs| {
+            for d in dirs.into_iter().flatten() {
+                bad |= !f(d.map(T::from_f64)).is_finite();
+            }
+        });
+        if bad {
+            return Err(Error::Callback);
+        }
+    }
+    let out = prefix_mut(out(n)?, n)?;
+    sink::run(lmax, 1, out, &mut Rings { f, nodes });
+    Ok(())
+}
+
+/// The rings of the product rule as a producer: one ring at a time (the Gauss-Legendre
+/// node and its weight), its orders in sweeps of [`ORDERS`].
+struct Rings<F> {
+    f: F,
+    nodes: usize,
+}
+
+impl<T: Real, F: FnMut([T; 3]) -> T> Produce<T> for Rings<F> {
+    fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
+        let (a, b) = (block.a, block.b);
+        let nodes = self.nodes;
+        let dphi = core::f64::consts::PI / nodes as f64;
         for i in 0..nodes {
             let Some((z, wz)) = crate::quadrature::gauss_legendre(nodes, i) else {
                 continue;
             };
             let s = libm::sqrt((1.0 - z) * (1.0 + z));
-            for j in 0..nphi {
-                let (sp, cp) = libm::sincos(dphi * j as f64);
-                let d = [s * cp, s * sp, z];
-                let v = f(d.map(T::from_f64));
-                if !v.is_finite() {
-                    return Err(Error::Callback);
+            let mut ring = Ring::new(z.abs(), s, wz * dphi);
+            let sign = if z < 0.0 { -1.0 } else { 1.0 };
+            sink.begin();
+            let mut m0 = a;
+            while m0 < b {
+                let mb = ORDERS.min(b - m0);
+                let sums = ring_sums(&mut self.f, nodes, z, s, m0, mb);
+                for (mi, sm) in sums.iter().enumerate().take(mb) {
+                    // A ring at -|z|: its odd bands change sign.
+                    let even = [*sm];
+                    let odd = [[sign * sm[0], sign * sm[1]]];
+                    ring.add(lmax, m0 + mi, &even, &odd, 0, sink);
                 }
-                let w = wz * dphi * v.to_f64();
-                real_basis_with(l_hi, d, |_, k, y| {
-                    if k >= q0 {
-                        if let Some(a) = acc.get_mut(k - q0) {
-                            *a += w * y;
-                        }
-                    }
-                });
+                m0 += mb;
             }
         }
-        Ok(())
-    };
-    let mut acc = [0.0f64; ACCUMULATORS];
-    pass(0, n.min(ACCUMULATORS), &mut acc)?;
-    let out = out(n)?;
-    for (pass_index, chunk) in out.chunks_mut(ACCUMULATORS).enumerate() {
-        let q0 = pass_index * ACCUMULATORS;
-        if pass_index > 0 {
-            pass(q0, q0 + chunk.len(), &mut acc)?;
-        }
-        for (o, a) in chunk.iter_mut().zip(&acc) {
-            *o = T::from_f64(*a);
-        }
     }
-    Ok(())
+}
+
+/// Orders per sweep of a ring: one sweep calls `f` at each of its `2 nodes` points.
+const ORDERS: usize = 32;
+
+/// Columns between exact phases: the phase `e^(i m0 p_j)` is stepped by complex
+/// multiplication in between (no error growth beyond `ANCHOR` steps).
+const ANCHOR: usize = 32;
+
+/// Calls `visit(e^(i p), [dir(p), dir(-p)])` for the `2 nodes` points `p_j = j pi / nodes`
+/// of the ring at `z` (`s = sqrt(1 - z^2)`): `p = 0` and `p = pi` alone (the second
+/// direction `None`), then the pairs `p_j`, `-p_j`. `e^(i p_j)` is exact (`sincos`) every
+/// `ANCHOR` columns and stepped by complex multiplication in between, so the directions
+/// here are the ones `f` is called with, each time.
+fn ring_points(
+    nodes: usize,
+    z: f64,
+    s: f64,
+    mut visit: impl FnMut((f64, f64), [Option<[f64; 3]>; 2]),
+) {
+    let dir = |(c, sn): (f64, f64)| [s * c, s * sn, z];
+    visit((1.0, 0.0), [Some(dir((1.0, 0.0))), None]);
+    visit((-1.0, 0.0), [Some(dir((-1.0, 0.0))), None]);
+    let dphi = core::f64::consts::PI / nodes as f64;
+    let (s1, c1) = libm::sincos(dphi);
+    let mut one = (1.0, 0.0);
+    for j in 1..nodes {
+        one = if (j - 1) % ANCHOR == 0 {
+            let (sp, cp) = libm::sincos(dphi * j as f64);
+            (cp, sp)
+        } else {
+            (one.0 * c1 - one.1 * s1, one.1 * c1 + one.0 * s1)
+        };
+        visit(one, [Some(dir(one)), Some(dir((one.0, -one.1)))]);
+    }
+}
+
+/// The Fourier sums `sum_j f(p_j) (cos m p_j, sin m p_j)` of the ring at `z` for the orders
+/// `m0..m0 + mb` (`mb <= ORDERS`), one call of `f` per point ([`ring_points`]). Points `p`
+/// and `-p` are taken together: their sum meets the cosines and their difference the sines.
+/// `e^(i m0 p)` is stepped along the ring like `e^(i p)` (exact at the same anchors).
+fn ring_sums<T: Real>(
+    f: &mut impl FnMut([T; 3]) -> T,
+    nodes: usize,
+    z: f64,
+    s: f64,
+    m0: usize,
+    mb: usize,
+) -> [[f64; 2]; ORDERS] {
+    let dphi = core::f64::consts::PI / nodes as f64;
+    let (sm0, cm0) = libm::sincos(m0 as f64 * dphi);
+    let mut sums = [[0.0f64; 2]; ORDERS];
+    let mut first = (1.0, 0.0);
+    let mut j = 0usize;
+    ring_points(nodes, z, s, |one, dirs| {
+        let mut v = [0.0f64; 2];
+        for (vi, d) in v.iter_mut().zip(dirs) {
+            if let Some(d) = d {
+                *vi = f(d.map(T::from_f64)).to_f64();
+            }
+        }
+        // e^(i m0 p) for this point: 1 at p = 0, (-1)^m0 at p = pi, stepped after.
+        first = match j {
+            0 => (1.0, 0.0),
+            1 => (if m0 % 2 == 0 { 1.0 } else { -1.0 }, 0.0),
+            _ if (j - 2) % ANCHOR == 0 => {
+                let (sq, cq) = libm::sincos((m0 as f64 * dphi) * (j - 1) as f64);
+                (cq, sq)
+            }
+            _ => (first.0 * cm0 - first.1 * sm0, first.1 * cm0 + first.0 * sm0),
+        };
+        j += 1;
+        let (e, d) = (v[0] + v[1], v[0] - v[1]);
+        let mut ph = first;
+        for sm in sums.iter_mut().take(mb) {
+            sm[0] += e * ph.0;
+            sm[1] += d * ph.1;
+            ph = (ph.0 * one.0 - ph.1 * one.1, ph.1 * one.0 + ph.0 * one.1);
+        }
+    });
+    sums
 }

@@ -13,8 +13,10 @@ pub(crate) mod accumulate;
 mod cubemap;
 pub(crate) mod equirect;
 pub(crate) mod function;
+mod ring;
 mod rows;
 mod samples;
+mod sink;
 mod texels;
 
 pub use accumulate::{Accumulator, Normalization, accumulator_len};
@@ -81,7 +83,7 @@ mod tests {
                 height: h,
                 channels: ch,
             };
-            accumulate_texels(lmax, slow, &source);
+            accumulate_texels(lmax, ch, slow, &source);
             // The scale: sum of |pixel| times its solid angle times the largest |Y_l|.
             let scale = 4.0 * core::f64::consts::PI / (w * h) as f64
                 * px.iter().map(|v| v.abs()).sum::<f64>()
@@ -110,7 +112,7 @@ mod tests {
                 height: h,
                 channels: ch,
             };
-            accumulate_texels(lmax, slow32, &source);
+            accumulate_texels(lmax, ch, slow32, &source);
             for (q, (a, b)) in fast32.iter().zip(slow32.iter()).enumerate() {
                 let rel = (a - b).abs() as f64 / scale;
                 assert!(

@@ -27,6 +27,8 @@
 //! kernel's spills: under 2 KiB for the sweep's frame on x86-64 (measured), besides the
 //! caller's 2 KiB of output accumulators.
 
+use super::ring::Ring;
+use super::sink::{Block, Produce, Sink};
 use crate::real::Real;
 
 /// Columns per chunk of the azimuth table.
@@ -226,58 +228,6 @@ fn row_sums<T: Real, const C: usize, const S: usize, const Z: bool>(
     sums
 }
 
-/// Adds one row's share to the accumulators: `acc[q - q0] += w Nbar_l^m(cos t) sum` for
-/// every output `q = c n + k` in `q0..q0 + acc.len()` of an order `m` in the sweep
-/// (`m0..m0 + MB`), with `c = c_first + ` the channel's index in `sums`.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn add_row<const C: usize>(
-    l_hi: usize,
-    (st, ct): (f64, f64),
-    weight: f64,
-    sums: &RowSums<C>,
-    m0: usize,
-    c_first: usize,
-    n: usize,
-    q0: usize,
-    acc: &mut [f64],
-) {
-    let mut add = |l: usize, k: usize, y: f64| {
-        // y = Y_{l,m}(t, 0): Nbar_l^m for m >= 0 (zero for m < 0, which wraps past l).
-        let m = k.wrapping_sub(l * l + l);
-        if m > l || m < m0 || m - m0 >= MB {
-            return;
-        }
-        let (Some(sc), Some(ss)) = (sums[0].get(m - m0), sums[1].get(m - m0)) else {
-            return;
-        };
-        let wy = weight * y;
-        for (ci, (&vc, &vs)) in sc.iter().zip(ss).enumerate() {
-            let base = (c_first + ci) * n;
-            if let Some(a) = (base + k).checked_sub(q0).and_then(|q| acc.get_mut(q)) {
-                *a += wy * vc;
-            }
-            if m > 0 {
-                // Y_{l,-m} = Nbar_l^m sin(m p), at k - 2m.
-                if let Some(a) = (base + k - 2 * m)
-                    .checked_sub(q0)
-                    .and_then(|q| acc.get_mut(q))
-                {
-                    *a += wy * vs;
-                }
-            }
-        }
-    };
-    if l_hi <= 2 {
-        let y = crate::basis::eval_l2([st, 0.0, ct]);
-        for (k, &yk) in y.iter().enumerate().take((l_hi + 1) * (l_hi + 1)) {
-            add(k.isqrt(), k, yk);
-        }
-    } else {
-        crate::basis::recurrence::real_basis_with(l_hi, [st, 0.0, ct], add);
-    }
-}
-
 /// The image geometry one projection sweeps: pixels row-major, `stride` values a pixel.
 #[derive(Clone, Copy)]
 pub(super) struct Image<'a, T> {
@@ -287,21 +237,22 @@ pub(super) struct Image<'a, T> {
     pub channels: usize,
 }
 
-/// All sweeps over the image for `C` channels read from `c0` (stride `S`, or the image's
-/// channel count when `S == 0`), orders `0..=l_hi`, into outputs `q0..`. Returns false
-/// when a row's order-0 sum (every pixel of the row, once) is not finite.
+/// Row pairs per tile: the tile's rows are read once per sweep of orders (from cache on
+/// hosts), and the azimuth tables are computed once per tile and sweep.
+const TILE: usize = 8;
+
+/// Adds the projection of `image` for orders `a..b` and `C` channels from `c0` (stride `S`,
+/// or the image's channel count when `S == 0`) to `sink`, in the canonical order.
 // Not inlined: one instantiation's frame is live at a time (bounded stack).
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
-fn sweeps<T: Real, const C: usize, const S: usize>(
+fn sweep<T: Real, const C: usize, const S: usize>(
+    lmax: usize,
     image: Image<'_, T>,
     c0: usize,
-    l_hi: usize,
-    n: usize,
-    one: &Order,
-    q0: usize,
-    acc: &mut [f64],
-) -> bool {
+    (a, b): (usize, usize),
+    sink: &mut impl Sink,
+) {
     let Image {
         pixels,
         width,
@@ -313,61 +264,81 @@ fn sweeps<T: Real, const C: usize, const S: usize>(
     let dtheta = pi / height as f64;
     let sin_half = libm::sin(0.5 * dtheta);
     let row_len = (width * channels).max(1);
-    let mut finite = true;
-    let mut m0 = 0;
-    while m0 <= l_hi {
-        let first = Order::new(m0.max(1), width);
-        for (j, row) in pixels.chunks_exact(row_len).enumerate() {
-            let theta = dtheta * (j as f64 + 0.5);
+    let row = |j: usize| pixels.get(j * row_len..(j + 1) * row_len).unwrap_or(&[]);
+    let one = Order::new(1, width);
+    let pairs = height.div_ceil(2);
+    let mut start = 0;
+    while start < pairs {
+        let end = (start + TILE).min(pairs);
+        let mut rings = [Ring::new(0.0, 1.0, 0.0); TILE];
+        for (r, ring) in rings.iter_mut().enumerate().take(end - start) {
+            let theta = dtheta * ((start + r) as f64 + 0.5);
             let (st, ct) = libm::sincos(theta);
             // cos t_j - cos t_{j+1} = 2 sin(t_centre) sin(dt/2), without cancellation.
-            let weight = dphi * 2.0 * st * sin_half;
-            let sums = if m0 == 0 {
-                let sums = row_sums::<T, C, S, true>(row, width, channels, c0, one, one);
-                finite &= sums[0][0].iter().all(|v| v.is_finite());
-                sums
-            } else {
-                row_sums::<T, C, S, false>(row, width, channels, c0, one, &first)
-            };
-            add_row(l_hi, (st, ct), weight, &sums, m0, c0, n, q0, acc);
+            *ring = Ring::new(ct, st, dphi * 2.0 * st * sin_half);
+            ring.advance_to(a);
         }
-        m0 += MB;
+        let mut m0 = a;
+        while m0 < b {
+            let first = Order::new(m0.max(1), width);
+            let block = sink.mark();
+            let mut next = block;
+            for (r, ring) in rings.iter_mut().enumerate().take(end - start) {
+                let (j, mirror) = (start + r, height - 1 - (start + r));
+                let sums = |j: usize| {
+                    if m0 == 0 {
+                        row_sums::<T, C, S, true>(row(j), width, channels, c0, &one, &one)
+                    } else {
+                        row_sums::<T, C, S, false>(row(j), width, channels, c0, &one, &first)
+                    }
+                };
+                let top = sums(j);
+                // The middle row of an odd height (z = 0) has no mirror: it is its own
+                // even part (its odd bands vanish there).
+                let bottom = if mirror != j {
+                    sums(mirror)
+                } else {
+                    [[[0.0; C]; MB]; 2]
+                };
+                sink.seek(block);
+                for mi in 0..MB.min(b - m0) {
+                    let mut even = [[0.0; 2]; C];
+                    let mut odd = [[0.0; 2]; C];
+                    for c in 0..C {
+                        for t in 0..2 {
+                            even[c][t] = top[t][mi][c] + bottom[t][mi][c];
+                            odd[c][t] = top[t][mi][c] - bottom[t][mi][c];
+                        }
+                    }
+                    ring.add(lmax, m0 + mi, &even, &odd, c0, sink);
+                }
+                next = sink.mark();
+            }
+            sink.seek(next);
+            m0 += MB;
+        }
+        start = end;
     }
-    finite
 }
 
-/// Accumulates the outputs `q0..q0 + acc.len()` (`q = c (lmax+1)^2 + k`) of the projection
-/// of `image` into `acc`, in f64. Returns false when the sum of some row of a channel is not
-/// finite: a NaN or infinite pixel among the channels these outputs cover (or, for f64
-/// pixels, a sum that overflows).
-pub(super) fn accumulate<T: Real>(
-    lmax: usize,
-    image: Image<'_, T>,
-    q0: usize,
-    acc: &mut [f64],
-) -> bool {
-    let n = ((lmax + 1) * (lmax + 1)).max(1);
-    let Some(q_last) = (q0 + acc.len()).checked_sub(1) else {
-        return true;
-    };
-    let (c_lo, c_hi) = (q0 / n, q_last / n);
-    let l_hi = if c_lo == c_hi {
-        (q_last % n).isqrt()
-    } else {
-        lmax
-    };
-    let one = Order::new(1, image.width);
-    let whole = c_lo == 0 && c_hi + 1 == image.channels;
-    match (whole, image.channels) {
-        (true, 1) => sweeps::<T, 1, 1>(image, 0, l_hi, n, &one, q0, acc),
-        (true, 3) => sweeps::<T, 3, 3>(image, 0, l_hi, n, &one, q0, acc),
-        (true, 4) => sweeps::<T, 4, 4>(image, 0, l_hi, n, &one, q0, acc),
-        _ => {
-            let mut finite = true;
-            for c in c_lo..=c_hi {
-                finite &= sweeps::<T, 1, 0>(image, c, l_hi, n, &one, q0, acc);
+impl<T: Real> Produce<T> for Image<'_, T> {
+    /// The projection of the image (every pixel finite, checked by the caller).
+    fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
+        let image = *self;
+        let Block { c0, c1, a, b } = block;
+        let whole = c0 == 0 && c1 == image.channels;
+        let orders = (a, b);
+        match (whole, image.channels) {
+            (true, 1) => sweep::<T, 1, 1>(lmax, image, 0, orders, sink),
+            (true, 3) => sweep::<T, 3, 3>(lmax, image, 0, orders, sink),
+            (true, 4) => sweep::<T, 4, 4>(lmax, image, 0, orders, sink),
+            _ => {
+                // One channel at a time (a pass of pairs has one channel; direct sums do
+                // not depend on the order of the additions).
+                for c in c0..c1 {
+                    sweep::<T, 1, 0>(lmax, image, c, orders, sink);
+                }
             }
-            finite
         }
     }
 }

@@ -1,8 +1,8 @@
 //! Projection of weighted samples: `f_k = sum_i w_i f(w_i) Y_k(w_i)`, summed in f64.
 
-use super::texels::ACCUMULATORS;
+use super::sink::{self, Block, Produce, Sink};
+use super::texels::basis_orders;
 use crate::basis::normalize;
-use crate::basis::recurrence::real_basis_with;
 use crate::error::{Error, prefix, prefix_mut};
 use crate::index::checked_count;
 use crate::real::Real;
@@ -11,7 +11,9 @@ use crate::real::Real;
 /// accumulated in f64. For Monte-Carlo estimates with uniform directions pass
 /// `weights[i] = 4 pi / count`; with importance sampling, `1 / (count pdf_i)`.
 ///
-/// Cost: one basis evaluation per sample per pass (one pass per 256 outputs).
+/// Cost: one basis evaluation per sample, `O(lmax^2)`, summed in `out` itself (f64); f32
+/// outputs are summed as pairs of f32 (about 48 bits) in several passes over the samples,
+/// each evaluating the basis for a range of orders only (module `sink`).
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::BufferTooSmall`] when `values` or `weights` is
@@ -41,26 +43,36 @@ pub fn samples<T: Real>(
             return Err(Error::NonFinite);
         }
     }
-    for (pass, chunk) in out.chunks_mut(ACCUMULATORS).enumerate() {
-        let q0 = pass * ACCUMULATORS;
-        let l_hi = (q0 + chunk.len() - 1).isqrt();
-        let mut acc = [0.0f64; ACCUMULATORS];
-        for ((&d, &v), &w) in dirs.iter().zip(values).zip(weights) {
+    sink::run(
+        lmax,
+        1,
+        out,
+        &mut Samples {
+            dirs,
+            values,
+            weights,
+        },
+    );
+    Ok(())
+}
+
+/// Weighted samples as a producer (every sample checked by the caller).
+struct Samples<'a, T> {
+    dirs: &'a [[T; 3]],
+    values: &'a [T],
+    weights: &'a [T],
+}
+
+impl<T: Real> Produce<T> for Samples<'_, T> {
+    fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
+        for ((&d, &v), &w) in self.dirs.iter().zip(self.values).zip(self.weights) {
             let Ok(u) = normalize(d.map(|c| c.to_f64())) else {
                 continue;
             };
+            sink.begin();
+            // The same product as the streaming accumulator: (w v) y.
             let wv = w.to_f64() * v.to_f64();
-            real_basis_with(l_hi, u, |_, k, y| {
-                if k >= q0 {
-                    if let Some(a) = acc.get_mut(k - q0) {
-                        *a += wv * y;
-                    }
-                }
-            });
-        }
-        for (o, a) in chunk.iter_mut().zip(&acc) {
-            *o = T::from_f64(*a);
+            basis_orders(lmax, (block.a, block.b), u, |k, y| sink.add(k, wv * y));
         }
     }
-    Ok(())
 }

@@ -1,65 +1,105 @@
-//! The texel sink shared by the image projections: every texel's weighted basis summed in
-//! f64 accumulators, in passes of `ACCUMULATORS` outputs so the stack stays bounded.
+//! The per-direction projection shared by the cube map and the weighted samples: each
+//! item's weighted basis values added to the outputs of a pass (see `sink`), the basis
+//! evaluated once per item and pass for the pass's orders only.
 
+use super::sink::{self, Block, Produce, Sink};
 use crate::basis::recurrence::real_basis_with;
+use crate::legendre::recurrence::{Ext, coefficients, column, prescale_exponent};
 use crate::real::Real;
 
 /// `n`, or 1 for 0: chunk sizes and divisors the callers have already checked to be
 /// positive, written so that the compiler sees it too (no panic path in the C ABI).
+#[cfg(test)]
 #[inline(always)]
 pub(super) fn nonzero(n: usize) -> usize {
     n.max(1)
 }
 
-/// f64 accumulators per sweep of the image: 2 KiB of stack, whatever `lmax` is. Larger
-/// outputs are produced in several sweeps.
-pub(super) const ACCUMULATORS: usize = 256;
-
-/// Texels of an image: each visited once per call, with its unit centre direction, its
-/// solid angle and its channels.
+/// Items with a unit direction, a weight and `channels` values each.
 pub(super) trait TexelSource<T> {
     fn for_each_texel(&self, sink: &mut impl FnMut([f64; 3], f64, &[T]));
 }
 
-/// Accumulates `out[c * n + k] = sum over texels of weight * texel_c * Y_k(dir)` in f64,
-/// in passes of [`ACCUMULATORS`] outputs; `texels` replays every texel into the sink once
-/// per pass. `out` holds `channels * (lmax+1)^2` values (the channel count is implied).
-pub(super) fn accumulate_texels<T: Real>(lmax: usize, out: &mut [T], texels: &impl TexelSource<T>) {
-    let n = nonzero((lmax + 1) * (lmax + 1));
-    for (pass, chunk) in out.chunks_mut(ACCUMULATORS).enumerate() {
-        let q0 = pass * ACCUMULATORS;
-        let q1 = q0 + chunk.len();
-        // Channels and bands this pass covers: the basis stops at the highest band needed.
-        let (c_lo, c_hi) = (q0 / n, (q1 - 1) / n);
-        let l_hi = if c_lo == c_hi {
-            ((q1 - 1) % n).isqrt()
-        } else {
-            lmax
+/// Calls `emit(k, Y_k(dir))` for the ACN indices `k` of orders `a <= |m| < b` of bands
+/// `0..=lmax`, in the canonical order of `sink` (`m`, then `l`, then `+m` before `-m`);
+/// `dir` must be unit. The whole range is `basis::recurrence`'s `real_basis_with`, value for
+/// value; a partial range runs the same sectoral recurrence up to `a` without columns.
+#[inline(always)]
+pub(super) fn basis_orders(
+    lmax: usize,
+    (a, b): (usize, usize),
+    dir: [f64; 3],
+    mut emit: impl FnMut(usize, f64),
+) {
+    if a == 0 && b > lmax {
+        // The order real_basis_with emits in: the m = 0 column, then (l, +m), (l, -m).
+        real_basis_with(lmax, dir, |_, k, y| emit(k, y));
+        return;
+    }
+    let [x, y, z] = dir;
+    let u = (x * x + y * y) / (1.0 + z.abs());
+    if a == 0 {
+        let zonal = Ext {
+            mant: [f64::Y00],
+            exp: 0,
         };
-        let mut acc = [0.0f64; ACCUMULATORS];
-        texels.for_each_texel(&mut |dir, weight, px: &[T]| {
-            let mut add = |k: usize, y: f64| {
-                let wy = weight * y;
-                for c in c_lo..=c_hi {
-                    let q = c * n + k;
-                    if q >= q0 && q < q1 {
-                        if let (Some(a), Some(p)) = (acc.get_mut(q - q0), px.get(c)) {
-                            *a += wy * p.to_f64();
-                        }
-                    }
-                }
-            };
-            if l_hi <= 2 {
-                let y = crate::basis::eval_l2(dir);
-                for (k, &yk) in y.iter().enumerate().take((l_hi + 1) * (l_hi + 1)) {
-                    add(k, yk);
-                }
-            } else {
-                real_basis_with(l_hi, dir, |_, k, y| add(k, y));
-            }
-        });
-        for (o, a) in chunk.iter_mut().zip(&acc) {
-            *o = T::from_f64(*a);
+        column(lmax, 0, z, u, zonal, |l, v| emit(l * l + l, v.plain()[0]));
+    }
+    let k = prescale_exponent(x.abs().max(y.abs()));
+    let (px, py) = if k == 0 {
+        (x, y)
+    } else {
+        (x.scalbn(-k), y.scalbn(-k))
+    };
+    let mut sectoral = Ext {
+        mant: [core::f64::consts::SQRT_2 * f64::Y00, 0.0],
+        exp: 0,
+    };
+    for m in 1..b.min(lmax + 1) {
+        let [f, _] = coefficients::<f64>(m, m);
+        let [c, s] = sectoral.mant;
+        sectoral.mant = [f * (c * px - s * py), f * (c * py + s * px)];
+        sectoral.exp += k;
+        sectoral.renormalize();
+        if m >= a {
+            column(lmax, m, z, u, sectoral, |l, v| {
+                let [c, s] = v.plain();
+                emit(l * l + l + m, c);
+                emit(l * l + l - m, s);
+            });
         }
     }
+}
+
+/// The items of a [`TexelSource`] as a producer of the outputs of `channels` channels.
+struct Texels<'a, S> {
+    source: &'a S,
+}
+
+impl<T: Real, Src: TexelSource<T>> Produce<T> for Texels<'_, Src> {
+    fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
+        let n = (lmax + 1) * (lmax + 1);
+        self.source.for_each_texel(&mut |dir, weight, px: &[T]| {
+            sink.begin();
+            let px = px.get(block.c0..block.c1).unwrap_or(&[]);
+            basis_orders(lmax, (block.a, block.b), dir, |k, y| {
+                let wy = weight * y;
+                for (c, p) in px.iter().enumerate() {
+                    sink.add((block.c0 + c) * n + k, wy * p.to_f64());
+                }
+            });
+        });
+    }
+}
+
+/// Sets `out[c (lmax+1)^2 + k] = sum over items of weight * value_c * Y_k(dir)` for the
+/// `channels` channels of every item (`out` holds `channels (lmax+1)^2` values), summed
+/// as `sink` does for `T`.
+pub(super) fn accumulate_texels<T: Real>(
+    lmax: usize,
+    channels: usize,
+    out: &mut [T],
+    texels: &impl TexelSource<T>,
+) {
+    sink::run(lmax, channels, out, &mut Texels { source: texels });
 }
