@@ -31,15 +31,10 @@ use super::ring::Ring;
 use super::sink::{Block, Produce, Sink};
 use crate::real::Real;
 
-/// Columns per chunk of the azimuth table.
-pub(super) const CHUNK: usize = 16;
-/// f64 lanes per column sum: columns processed together (two f64 fill an SSE2 register).
-const LANES: usize = 2;
+/// Folded columns per chunk (and entries of the azimuth tables).
+pub(super) const CHUNK: usize = 8;
 /// Orders per sweep of the image: each sweep computes `MB` consecutive orders.
-const MB: usize = 3;
-
-/// `(cos, sin)` pairs in lanes.
-type Lanes = [f64; LANES];
+const MB: usize = 4;
 
 /// `(a + i b)(c + i d)`, on pairs `(cos, sin)`.
 #[inline(always)]
@@ -80,152 +75,113 @@ impl Order {
 /// The row sums of one sweep: `[cos, sin][order - m0][channel]`, lanes summed.
 pub(super) type RowSums<const C: usize> = [[[f64; C]; MB]; 2];
 
-/// The pixel value of column `k` of a group, channel `c` (`S == 0`: runtime `stride`,
-/// channel offset `c0`; otherwise `S` channels per pixel from channel 0).
+/// The value of channel `c0 + c` of pixel `col` of a row (`S == 0`: runtime `stride`;
+/// otherwise `S` channels per pixel and `c0 == 0`); zero past the end (never read).
 #[inline(always)]
-fn load<T: Real, const S: usize>(group: &[T], k: usize, c: usize, stride: usize, c0: usize) -> f64 {
+fn px<T: Real, const S: usize>(row: &[T], col: usize, c: usize, stride: usize, c0: usize) -> f64 {
     let i = if S == 0 {
-        k * stride + c0 + c
+        col * stride + c0 + c
     } else {
-        k * S + c
+        col * S + c
     };
-    group.get(i).map_or(0.0, |v| v.to_f64())
-}
-
-/// Adds one group of up to `LANES` column pairs to the lane sums: `lp` holds the left
-/// columns (ascending), `rp` their mirrors (`n` columns in memory order, so lane `k` pairs
-/// with `rp`'s column `n - 1 - k`); `at` is the phase of the chunk start for order 1 and
-/// order `m0`, `off` the offsets of these columns (`[cos 1, sin 1, cos m0, sin m0]`).
-/// Missing lanes (a short group) read as zero and add nothing.
-// Explicit lane indices are the point: the compiler turns each lane loop into SIMD.
-#[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
-#[inline(always)]
-fn add_group<T: Real, const C: usize, const S: usize, const Z: bool>(
-    lp: &[T],
-    rp: &[T],
-    n: usize,
-    stride: usize,
-    c0: usize,
-    at: [(f64, f64); 2],
-    off: [&[f64]; 4],
-    acc: &mut [[[Lanes; C]; MB]; 2],
-) {
-    let mut e = [[0.0f64; LANES]; C];
-    let mut d = [[0.0f64; LANES]; C];
-    let mut c1 = [0.0f64; LANES];
-    let mut s1 = [0.0f64; LANES];
-    let mut cm = [1.0f64; LANES];
-    let mut sm = [0.0f64; LANES];
-    let g = |t: &[f64], k: usize| t.get(k).copied().unwrap_or(0.0);
-    for k in 0..LANES {
-        for c in 0..C {
-            let a = load::<T, S>(lp, k, c, stride, c0);
-            let b = if k < n {
-                load::<T, S>(rp, n - 1 - k, c, stride, c0)
-            } else {
-                0.0
-            };
-            e[c][k] = a + b;
-            d[c][k] = a - b;
-        }
-        (c1[k], s1[k]) = rot(at[0], (g(off[0], k), g(off[1], k)));
-        if !Z {
-            (cm[k], sm[k]) = rot(at[1], (g(off[2], k), g(off[3], k)));
-        }
-    }
-    for mi in 0..MB {
-        let zero = Z && mi == 0;
-        for c in 0..C {
-            for k in 0..LANES {
-                if zero {
-                    acc[0][mi][c][k] += e[c][k];
-                } else {
-                    acc[0][mi][c][k] += e[c][k] * cm[k];
-                    acc[1][mi][c][k] += d[c][k] * sm[k];
-                }
-            }
-        }
-        if mi + 1 < MB {
-            for k in 0..LANES {
-                (cm[k], sm[k]) = if zero {
-                    (c1[k], s1[k])
-                } else {
-                    rot((cm[k], sm[k]), (c1[k], s1[k]))
-                };
-            }
-        }
-    }
+    row.get(i).map_or(0.0, |v| v.to_f64())
 }
 
 /// The folded Fourier sums of one row for orders `m0..m0 + MB` and `C` channels:
 /// `[cos, sin][m - m0][c]`.
 ///
 /// `row` holds `width` pixels of `stride` values (`S` instead when non-zero, reading
-/// channels `0..C`); with `S == 0` channels `c0..c0 + C` are read. `Z` says `m0 == 0`
-/// (order 0 needs no trigonometry and has no sine; `first` is then unused); `one` is the
-/// table of order 1, `first` of order `m0`.
+/// channels `0..C`); with `S == 0` channels `c0..c0 + C` are read. `one` is the table of
+/// order 1 and `first` of order `m0` (unused when `m0 == 0`). Widths divisible by 4 use
+/// the quarter fold (`Q`), others the half fold.
+///
+/// The columns are visited a chunk of [`CHUNK`] at a time: first the chunk is folded onto
+/// the stack (`e`, `d` per parity of `m` and channel), then each order's sums are dot
+/// products of the folded values with that order's `(cos, sin)` at the chunk's columns,
+/// stepped from order to order by complex multiplication. The stack holds the chunk, not
+/// the row, and the accumulators of one order at a time stay in registers.
 #[inline(always)]
-fn row_sums<T: Real, const C: usize, const S: usize, const Z: bool>(
+fn row_sums<T: Real, const C: usize, const S: usize, const Q: bool>(
     row: &[T],
     width: usize,
     stride: usize,
     c0: usize,
-    one: &Order,
-    first: &Order,
+    (one, first, m0): (&Order, &Order, usize),
 ) -> RowSums<C> {
     let stride = if S == 0 { stride.max(1) } else { S };
-    let half = width / 2;
-    let left = row.get(..half * stride).unwrap_or(&[]);
-    let right = row
-        .get((width - half) * stride..width * stride)
-        .unwrap_or(&[]);
-    let mut acc = [[[[0.0f64; LANES]; C]; MB]; 2];
+    let (part, half) = if Q {
+        (width / 4, width / 2)
+    } else {
+        (width / 2, 0)
+    };
+    let mut acc = [[[0.0f64; C]; MB]; 2];
     let (mut at1, mut atm) = (one.start, first.start);
-    let tables = [
-        &one.offset[0],
-        &one.offset[1],
-        &first.offset[0],
-        &first.offset[1],
-    ];
-    // Sizes that cannot be zero, in a form the optimizer sees (no panic path).
-    let (chunk, group) = ((CHUNK * stride).max(1), (LANES * stride).max(1));
-    for (lc, rc) in left.chunks(chunk).zip(right.rchunks(chunk)) {
-        let at = [at1, atm];
-        let lg = lc.chunks_exact(group);
-        let rg = rc.rchunks_exact(group);
-        let (lrem, rrem) = (lg.remainder(), rg.remainder());
-        let mut offs = tables.map(|t| t.chunks_exact(LANES));
-        let mut r = 0;
-        for (lp, rp) in lg.zip(rg) {
-            let off = [0, 1, 2, 3].map(|i| offs[i].next().unwrap_or(&[]));
-            add_group::<T, C, S, Z>(lp, rp, LANES, stride, c0, at, off, &mut acc);
-            r += LANES;
+    let mut g0 = 0;
+    while g0 < part {
+        let kn = CHUNK.min(part - g0);
+        // [parity of m][channel][column of the chunk]; with the half fold only parity 0.
+        let mut e = [[[0.0f64; CHUNK]; C]; 2];
+        let mut d = [[[0.0f64; CHUNK]; C]; 2];
+        for i in 0..kn {
+            let col = g0 + i;
+            for c in 0..C {
+                let a = px::<T, S>(row, col, c, stride, c0);
+                let b = px::<T, S>(row, width - 1 - col, c, stride, c0);
+                if Q {
+                    let h = px::<T, S>(row, half + col, c, stride, c0);
+                    let hm = px::<T, S>(row, half - 1 - col, c, stride, c0);
+                    let (ep, eh, dp, dh) = (a + b, h + hm, a - b, h - hm);
+                    e[0][c][i] = ep + eh;
+                    e[1][c][i] = ep - eh;
+                    d[0][c][i] = dp + dh;
+                    d[1][c][i] = dp - dh;
+                } else {
+                    e[0][c][i] = a + b;
+                    d[0][c][i] = a - b;
+                }
+            }
         }
-        // The chunk's last columns, one at a time (their mirrors lead `rrem`, reversed).
-        for (lp, rp) in lrem.chunks_exact(stride).zip(rrem.rchunks_exact(stride)) {
-            let off = tables.map(|t| t.get(r..r + 1).unwrap_or(&[]));
-            add_group::<T, C, S, Z>(lp, rp, 1, stride, c0, at, off, &mut acc);
-            r += 1;
+        // e^(i p) and e^(i m0 p) at the chunk's columns.
+        let (mut tc, mut ts) = ([1.0f64; CHUNK], [0.0f64; CHUNK]);
+        let (mut oc, mut os) = ([0.0f64; CHUNK], [0.0f64; CHUNK]);
+        for i in 0..CHUNK {
+            (oc[i], os[i]) = rot(at1, (one.offset[0][i], one.offset[1][i]));
+            if m0 > 0 {
+                (tc[i], ts[i]) = rot(atm, (first.offset[0][i], first.offset[1][i]));
+            }
+        }
+        for mi in 0..MB {
+            let par = if Q { (m0 + mi) % 2 } else { 0 };
+            let (ep, dp) = (&e[par], &d[par]);
+            for c in 0..C {
+                // Four partial sums: short dependency chains, two SIMD registers each.
+                let (mut sc, mut ss) = ([0.0f64; 4], [0.0f64; 4]);
+                for i in 0..CHUNK {
+                    sc[i % 4] += ep[c][i] * tc[i];
+                    ss[i % 4] += dp[c][i] * ts[i];
+                }
+                acc[0][mi][c] += (sc[0] + sc[1]) + (sc[2] + sc[3]);
+                acc[1][mi][c] += (ss[0] + ss[1]) + (ss[2] + ss[3]);
+            }
+            if mi + 1 < MB {
+                for i in 0..CHUNK {
+                    (tc[i], ts[i]) = rot((tc[i], ts[i]), (oc[i], os[i]));
+                }
+            }
         }
         at1 = rot(at1, one.step);
         atm = rot(atm, first.step);
-    }
-    let mut sums = [[[0.0f64; C]; MB]; 2];
-    for (s, a) in sums.iter_mut().flatten().zip(acc.iter().flatten()) {
-        for (sc, ac) in s.iter_mut().zip(a) {
-            *sc = ac.iter().sum();
-        }
+        g0 += CHUNK;
     }
     // The middle column of an odd width is at p = 0: cos(m p) = 1, sin(m p) = 0.
     if width % 2 == 1 {
-        let mid = row.get(half * stride..).unwrap_or(&[]);
-        for s in sums[0].iter_mut() {
+        for s in acc[0].iter_mut() {
             for (c, v) in s.iter_mut().enumerate() {
-                *v += load::<T, S>(mid, 0, c, stride, c0);
+                *v += px::<T, S>(row, width / 2, c, stride, c0);
             }
         }
     }
-    sums
+    acc
 }
 
 /// The image geometry one projection sweeps: pixels row-major, `stride` values a pixel.
@@ -286,10 +242,11 @@ fn sweep<T: Real, const C: usize, const S: usize>(
             for (r, ring) in rings.iter_mut().enumerate().take(end - start) {
                 let (j, mirror) = (start + r, height - 1 - (start + r));
                 let sums = |j: usize| {
-                    if m0 == 0 {
-                        row_sums::<T, C, S, true>(row(j), width, channels, c0, &one, &one)
+                    let tables = (&one, &first, m0);
+                    if width % 4 == 0 {
+                        row_sums::<T, C, S, true>(row(j), width, channels, c0, tables)
                     } else {
-                        row_sums::<T, C, S, false>(row(j), width, channels, c0, &one, &first)
+                        row_sums::<T, C, S, false>(row(j), width, channels, c0, tables)
                     }
                 };
                 let top = sums(j);
@@ -333,10 +290,18 @@ impl<T: Real> Produce<T> for Image<'_, T> {
             (true, 3) => sweep::<T, 3, 3>(lmax, image, 0, orders, sink),
             (true, 4) => sweep::<T, 4, 4>(lmax, image, 0, orders, sink),
             _ => {
-                // One channel at a time (a pass of pairs has one channel; direct sums do
-                // not depend on the order of the additions).
-                for c in c0..c1 {
-                    sweep::<T, 1, 0>(lmax, image, c, orders, sink);
+                // Up to four channels at a time (a pass of pairs has at most four; direct
+                // sums do not depend on the order of the additions).
+                let mut c = c0;
+                while c < c1 {
+                    let take = (c1 - c).min(4);
+                    match take {
+                        1 => sweep::<T, 1, 0>(lmax, image, c, orders, sink),
+                        2 => sweep::<T, 2, 0>(lmax, image, c, orders, sink),
+                        3 => sweep::<T, 3, 0>(lmax, image, c, orders, sink),
+                        _ => sweep::<T, 4, 0>(lmax, image, c, orders, sink),
+                    }
+                    c += take;
                 }
             }
         }

@@ -13,11 +13,11 @@
 //! - f32 outputs: an f32 slot holds too few bits for a long sum, so each output of a pass
 //!   is a pair `hi + lo` of f32 (about 48 significant bits): `hi` in the output's own slot
 //!   and `lo` in the slot of an output of a later pass, which is free until then. A pass has
-//!   one channel: each channel but the last in turn (all orders; the later channels hold
-//!   the `lo` words), then, in the last channel, ranges of orders `[a, b)` with no more
-//!   outputs than the orders `>= b` that hold their `lo` words, and the last (at most
-//!   [`STACK`]) outputs summed in f64 on the stack. About `channels + 2 log2(lmax / 8)`
-//!   passes, each order of each channel in exactly one of them.
+//!   at most [`GROUP`] channels: groups of channels in turn while more than `GROUP` are
+//!   left (all orders; the later channels hold the `lo` words), then, for the last group,
+//!   ranges of orders `[a, b)` with no more outputs than the orders `>= b` that hold their
+//!   `lo` words, and the last (at most [`STACK`]) outputs summed in f64 on the stack. About
+//!   `channels / GROUP + 2 log2(lmax)` passes, each order of each channel in exactly one.
 //!
 //! Each update of a pair rounds twice (`hi` to f32, then the remainder to f32), so a sum of
 //! `n` terms is within about `n 2^-48` of its magnitude, against `2^-53 n` for f64 sums:
@@ -27,6 +27,9 @@ use crate::real::Real;
 
 /// Outputs summed in f64 on the stack by the last f32 pass.
 pub(super) const STACK: usize = 64;
+
+/// The most channels an f32 pass has (a producer can keep that many in registers).
+pub(super) const GROUP: usize = 4;
 
 /// A set of outputs: channels `c0..c1`, orders `a <= |m| < b`, all bands `|m| <= l <= lmax`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -111,14 +114,16 @@ impl Iterator for Plan {
                 kind: Kind::Direct,
             });
         }
-        if rest.c1 - rest.c0 > 1 {
-            // The first channel (all orders); the later channels hold its lo words.
+        let group = rest.c1 - rest.c0;
+        if group > GROUP {
+            // A few channels (all orders); the later channels hold their lo words.
+            let take = GROUP.min(group / 2);
             let block = Block {
-                c1: rest.c0 + 1,
+                c1: rest.c0 + take,
                 ..rest
             };
             let free = Block {
-                c0: rest.c0 + 1,
+                c0: rest.c0 + take,
                 ..rest
             };
             self.next = Some(free);
@@ -127,7 +132,7 @@ impl Iterator for Plan {
                 kind: Kind::Pairs { free },
             });
         }
-        if order_count(lmax, rest.a, rest.b) <= STACK {
+        if group * order_count(lmax, rest.a, rest.b) <= STACK {
             self.next = None;
             return Some(Pass {
                 block: rest,
@@ -135,7 +140,7 @@ impl Iterator for Plan {
             });
         }
         // The largest b with count(a..b) <= count(b..): at least a + 1, since more than
-        // STACK outputs are left (so lmax - a >= 7).
+        // STACK / GROUP outputs a channel are left (so lmax - a >= 3).
         let mut b = rest.a + 1;
         while b < lmax && order_count(lmax, rest.a, b + 1) <= order_count(lmax, b + 1, lmax + 1) {
             b += 1;
