@@ -13,7 +13,7 @@ pub(crate) mod accumulate;
 mod cubemap;
 pub(crate) mod equirect;
 pub(crate) mod function;
-mod ring;
+pub(crate) mod ring;
 mod rows;
 mod samples;
 mod sink;

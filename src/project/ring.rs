@@ -21,7 +21,7 @@ use crate::real::Real;
 
 /// A ring pair at `+-z` (`z >= 0`) with its weight, and its sectoral value of order `m`.
 #[derive(Clone, Copy)]
-pub(super) struct Ring {
+pub(crate) struct Ring {
     z: f64,
     /// `1 - z`, accurately (for the polar form of the column).
     u: f64,
@@ -35,7 +35,7 @@ pub(super) struct Ring {
 
 impl Ring {
     /// The ring pair at `+-z` with `s = sqrt(1 - z^2)`, at order 0.
-    pub(super) fn new(z: f64, s: f64, weight: f64) -> Self {
+    pub(crate) fn new(z: f64, s: f64, weight: f64) -> Self {
         let k = prescale_exponent(s);
         Ring {
             z,
@@ -53,7 +53,7 @@ impl Ring {
 
     /// Moves the sectoral value on to order `m` (no-op when already there or past).
     #[inline]
-    pub(super) fn advance_to(&mut self, m: usize) {
+    pub(crate) fn advance_to(&mut self, m: usize) {
         while self.m < m {
             self.m += 1;
             let [f, _] = coefficients::<f64>(self.m, self.m);
@@ -66,6 +66,15 @@ impl Ring {
             self.seed.exp += self.k;
             self.seed.renormalize();
         }
+    }
+
+    /// Calls `emit(l, Nbar_l^m(z))` for `l = m..=lmax` (`z >= 0`, the ring's own).
+    #[inline(always)]
+    pub(crate) fn column(&mut self, lmax: usize, m: usize, mut emit: impl FnMut(usize, f64)) {
+        self.advance_to(m);
+        column(lmax, m, self.z, self.u, self.seed, |l, v| {
+            emit(l, v.plain()[0])
+        });
     }
 
     /// Adds the pair's share for order `m` (the ring's current order) to the outputs of

@@ -1,14 +1,14 @@
 //! The global minimum and maximum of a band-limited function on the unit sphere: exact for
 //! l <= 2 (a trust-region subproblem on the sphere), a documented search for higher bands.
 
-use crate::basis::recurrence::real_basis_with;
+use super::search::search_min;
 use crate::error::{Error, prefix};
 use crate::index::checked_count;
 use crate::kernels::l2::{C00, C1, C2, C20, C22};
 use crate::real::Real;
 
-/// The largest `lmax` [`minimum`] and [`maximum`] search (bands above 2): the search costs
-/// about `40 (lmax+1)^4` multiply-adds.
+/// The largest `lmax` [`minimum`] and [`maximum`] accept (bands above 2 are searched; the
+/// search costs `O(lmax^3)`).
 pub const EXTREMUM_LMAX: usize = 64;
 
 /// A value of a function on the unit sphere and the unit direction where it is taken.
@@ -253,136 +253,6 @@ pub(crate) fn min_l2(k: &[f64]) -> ([f64; 3], f64) {
     (n, libm::scalbn(v, e))
 }
 
-/// The golden angle `pi (3 - sqrt 5)` of the Fibonacci grid.
-const GOLDEN_ANGLE: f64 = 2.399_963_229_728_653_3;
-
-/// Candidates refined by the search.
-const CANDIDATES: usize = 8;
-
-/// Points of the search's Fibonacci grid for `lmax`: `32 (lmax+1)^2`.
-pub(crate) const fn search_points(lmax: usize) -> usize {
-    32 * (lmax + 1) * (lmax + 1)
-}
-
-/// A unit vector orthogonal to unit `p`, and a second one completing a right-handed frame.
-fn tangent_frame(p: [f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let a = if p[0].abs() < 0.6 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let dot = a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
-    let mut u = [a[0] - dot * p[0], a[1] - dot * p[1], a[2] - dot * p[2]];
-    let r = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
-    u = u.map(|c| c / r);
-    let w = [
-        p[1] * u[2] - p[2] * u[1],
-        p[2] * u[0] - p[0] * u[2],
-        p[0] * u[1] - p[1] * u[0],
-    ];
-    (u, w)
-}
-
-fn unit(v: [f64; 3]) -> [f64; 3] {
-    let r = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    v.map(|c| c / r)
-}
-
-/// The least value of `f` on the unit sphere found by search: `f` at every point of a
-/// Fibonacci grid of `n` points (spacing about `sqrt(4 pi / n)` radians), then the best
-/// `CANDIDATES` grid points at least two spacings apart refined by a compass search in the
-/// tangent plane (8 directions, the step halved when none improves, from one spacing down
-/// to `1e-9` radians).
-pub(crate) fn search_min(n: usize, mut f: impl FnMut([f64; 3]) -> f64) -> ([f64; 3], f64) {
-    let n = n.max(16);
-    let spacing = (4.0 * core::f64::consts::PI / n as f64).sqrt();
-    let near = libm::cos(2.0 * spacing);
-    let mut best: [([f64; 3], f64); CANDIDATES] = [([0.0, 0.0, 1.0], f64::INFINITY); CANDIDATES];
-    for i in 0..n {
-        let z = 1.0 - (2 * i + 1) as f64 / n as f64;
-        let r = ((1.0 - z) * (1.0 + z)).max(0.0).sqrt();
-        let (s, c) = libm::sincos(GOLDEN_ANGLE * i as f64);
-        let p = [r * c, r * s, z];
-        let v = f(p);
-        if v.is_nan() || v >= best[CANDIDATES - 1].1 {
-            continue;
-        }
-        // A better candidate close by makes this one redundant; a worse one close by is
-        // replaced; otherwise the worst is.
-        let mut slot = CANDIDATES - 1;
-        let mut skip = false;
-        for (j, b) in best.iter().enumerate() {
-            let dot = b.0[0] * p[0] + b.0[1] * p[1] + b.0[2] * p[2];
-            if b.1.is_finite() && dot > near {
-                if b.1 <= v {
-                    skip = true;
-                } else {
-                    slot = j;
-                }
-                break;
-            }
-        }
-        if skip {
-            continue;
-        }
-        // Insert at `slot`, then bubble it up to keep `best` sorted.
-        if let Some(b) = best.get_mut(slot) {
-            *b = (p, v);
-        }
-        for j in (1..CANDIDATES).rev() {
-            if j <= slot && best[j].1 < best[j - 1].1 {
-                best.swap(j, j - 1);
-            }
-        }
-    }
-    let mut out = best[0];
-    for &(start, v0) in best.iter() {
-        if !v0.is_finite() {
-            continue;
-        }
-        let (mut p, mut v) = (start, v0);
-        let mut h = spacing;
-        let mut steps = 0;
-        while h > 1e-9 && steps < 2000 {
-            steps += 1;
-            let (u, w) = tangent_frame(p);
-            let mut moved = false;
-            for k in 0..8 {
-                let (s, c) = libm::sincos(k as f64 * core::f64::consts::FRAC_PI_4);
-                let q = unit([
-                    p[0] + h * (c * u[0] + s * w[0]),
-                    p[1] + h * (c * u[1] + s * w[1]),
-                    p[2] + h * (c * u[2] + s * w[2]),
-                ]);
-                let fq = f(q);
-                if fq < v {
-                    (p, v) = (q, fq);
-                    moved = true;
-                    break;
-                }
-            }
-            if !moved {
-                h *= 0.5;
-            }
-        }
-        if v < out.1 {
-            out = (p, v);
-        }
-    }
-    out
-}
-
-/// `sum_k c_k Y_k(n)` in f64 for a unit `n`.
-pub(crate) fn eval_f64<T: Real>(lmax: usize, coeffs: &[T], n: [f64; 3]) -> f64 {
-    let mut s = 0.0;
-    real_basis_with(lmax, n, |_, k, y| {
-        if let Some(c) = coeffs.get(k) {
-            s += c.to_f64() * y;
-        }
-    });
-    s
-}
-
 fn checked<T: Real>(lmax: usize, coeffs: &[T]) -> Result<&[T], Error> {
     if lmax > EXTREMUM_LMAX {
         return Err(Error::LmaxTooLarge);
@@ -403,7 +273,9 @@ fn extremum<T: Real>(lmax: usize, coeffs: &[T], sign: f64) -> Result<Extremum<T>
         }
         min_l2(&k)
     } else {
-        search_min(search_points(lmax), |n| sign * eval_f64(lmax, coeffs, n))
+        search_min(lmax, |_, k| {
+            sign * coeffs.get(k).map_or(0.0, |c| c.to_f64())
+        })
     };
     Ok(Extremum {
         value: T::from_f64(sign * v),
@@ -488,6 +360,11 @@ mod tests {
                 assert!((s - m[i][j]).abs() < 1e-14, "{i} {j}");
             }
         }
+    }
+
+    fn unit(v: [f64; 3]) -> [f64; 3] {
+        let r = libm::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        v.map(|c| c / r)
     }
 
     #[test]

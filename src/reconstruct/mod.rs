@@ -33,6 +33,7 @@
 mod dominant;
 mod geomerics;
 pub(crate) mod minimum;
+pub(crate) mod search;
 mod zh3;
 
 pub use dominant::{DominantLight, REC709_LUMA, dominant_light};

@@ -1,11 +1,11 @@
 //! The least-blurring Cesaro window that makes a given expansion non-negative (Sloan,
 //! "Deringing Spherical Harmonics", SIGGRAPH Asia 2017 Technical Briefs).
 
-use crate::basis::recurrence::real_basis_with;
 use crate::error::{Error, prefix, prefix_mut};
 use crate::index::checked_count;
 use crate::real::Real;
-use crate::reconstruct::minimum::{EXTREMUM_LMAX, min_l2, search_min, search_points};
+use crate::reconstruct::minimum::{EXTREMUM_LMAX, min_l2};
+use crate::reconstruct::search::{refine, search};
 
 /// The largest Cesaro order tried before giving up.
 const MAX_ORDER: f64 = 1.099_511_627_776e12; // 2^40
@@ -22,34 +22,86 @@ fn weights(lmax: usize, delta: f64, out: &mut [f64]) {
     }
 }
 
-/// The minimum over the sphere of the expansion windowed by `cesaro(lmax, delta)`.
-fn windowed_min<T: Real>(lmax: usize, coeffs: &[T], delta: f64) -> f64 {
-    let mut w = [0.0f64; EXTREMUM_LMAX + 1];
-    weights(lmax, delta, &mut w);
-    if lmax <= 2 {
+/// Local minima of the windowed expansion followed from one order to the next.
+const TRACK: usize = 4;
+
+/// The windowed expansion's minimum over the sphere, exact (`lmax <= 2`) or searched
+/// (`full`), or followed from the tracked local minima by Newton's method: then an upper
+/// bound of the minimum, and an actual value of the windowed function (so a value below
+/// the floor proves the order fails).
+struct Minimum<'a, T> {
+    lmax: usize,
+    coeffs: &'a [T],
+    tracked: [([f64; 3], f64); TRACK],
+    count: usize,
+}
+
+impl<T: Real> Minimum<'_, T> {
+    fn exact(&self, delta: f64) -> f64 {
+        let mut w = [0.0f64; 3];
+        weights(self.lmax, delta, &mut w);
         let mut k = [0.0f64; 9];
-        for (i, (d, c)) in k.iter_mut().zip(coeffs).enumerate() {
-            let l = if i == 0 {
-                0
-            } else if i < 4 {
-                1
-            } else {
-                2
-            };
-            *d = w[l] * c.to_f64();
+        for (i, (d, c)) in k.iter_mut().zip(self.coeffs).enumerate() {
+            *d = w[i.isqrt().min(2)] * c.to_f64();
         }
-        return min_l2(&k).1;
+        min_l2(&k).1
     }
-    let (_, v) = search_min(search_points(lmax), |n| {
-        let mut s = 0.0;
-        real_basis_with(lmax, n, |l, k, y| {
-            if let (Some(c), Some(wl)) = (coeffs.get(k), w.get(l)) {
-                s += wl * c.to_f64() * y;
-            }
+
+    /// The minimum searched over the sphere; its local minima become the tracked ones.
+    fn full(&mut self, delta: f64) -> f64 {
+        if self.lmax <= 2 {
+            return self.exact(delta);
+        }
+        let mut w = [0.0f64; EXTREMUM_LMAX + 1];
+        weights(self.lmax, delta, &mut w);
+        let coeffs = self.coeffs;
+        let found = search(self.lmax, |l, k| {
+            w.get(l).copied().unwrap_or(0.0) * coeffs.get(k).map_or(0.0, |c| c.to_f64())
         });
-        s
-    });
-    v
+        // Keep the lowest TRACK of the old and new minima.
+        for &(p, v) in found.pts.iter().take(found.count) {
+            self.offer(p, v);
+        }
+        found.best.1
+    }
+
+    fn offer(&mut self, p: [f64; 3], v: f64) {
+        if self.count < TRACK {
+            if let Some(t) = self.tracked.get_mut(self.count) {
+                *t = (p, v);
+            }
+            self.count += 1;
+            return;
+        }
+        if let Some(worst) = self.tracked.iter_mut().max_by(|a, b| a.1.total_cmp(&b.1)) {
+            if v < worst.1 {
+                *worst = (p, v);
+            }
+        }
+    }
+
+    /// The least of the tracked minima at `delta`, each followed by Newton's method;
+    /// stops at the first below `floor` (the order then certainly fails).
+    fn tracked(&mut self, delta: f64, floor: f64) -> f64 {
+        if self.lmax <= 2 {
+            return self.exact(delta);
+        }
+        let mut w = [0.0f64; EXTREMUM_LMAX + 1];
+        weights(self.lmax, delta, &mut w);
+        let (lmax, coeffs) = (self.lmax, self.coeffs);
+        let c = |l: usize, k: usize| {
+            w.get(l).copied().unwrap_or(0.0) * coeffs.get(k).map_or(0.0, |c| c.to_f64())
+        };
+        let mut least = f64::INFINITY;
+        for t in self.tracked.iter_mut().take(self.count) {
+            *t = refine(lmax, c, t.0);
+            least = least.min(t.1);
+            if least < floor {
+                break;
+            }
+        }
+        least
+    }
 }
 
 /// The smallest Cesaro order `delta` whose window ([`cesaro`] with `cutoff = lmax`)
@@ -124,8 +176,13 @@ pub fn non_negative<T: Real>(
         return Err(Error::NonFinite);
     }
     let floor = floor.to_f64();
-    let ok = |delta: f64| windowed_min(lmax, coeffs, delta) >= floor;
-    let delta = if ok(0.0) {
+    let mut min = Minimum {
+        lmax,
+        coeffs,
+        tracked: [([0.0, 0.0, 1.0], f64::INFINITY); TRACK],
+        count: 0,
+    };
+    let delta = if min.full(0.0) >= floor {
         0.0
     } else {
         let mean = coeffs.first().map_or(0.0, |c| c.to_f64()) * crate::kernels::l2::C00;
@@ -133,24 +190,7 @@ pub fn non_negative<T: Real>(
         if mean <= floor {
             return Err(Error::Domain);
         }
-        let mut lo = 0.0;
-        let mut hi = 1.0;
-        while !ok(hi) {
-            lo = hi;
-            hi *= 2.0;
-            if hi > MAX_ORDER {
-                return Err(Error::Domain);
-            }
-        }
-        while hi - lo > 1e-7 * hi {
-            let mid = 0.5 * (lo + hi);
-            if ok(mid) {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        hi
+        order(&mut min, floor)?
     };
     let mut w = [0.0f64; EXTREMUM_LMAX + 1];
     weights(lmax, delta, &mut w);
@@ -158,4 +198,68 @@ pub fn non_negative<T: Real>(
         *o = T::from_f64(v);
     }
     Ok(T::from_f64(delta))
+}
+
+/// The least order whose windowed minimum is `>= floor` to a relative `1e-7` (the window
+/// of order 0 fails). The orders are bracketed by doubling, then narrowed by regula falsi
+/// with the Illinois modification on the tracked minimum `g(delta) - floor`, keeping
+/// `lo` failing (a tracked value below the floor is a witness) and `hi` passing; the final
+/// `hi` is then searched in full, and if the search finds a lower basin it joins the
+/// tracked ones and the narrowing resumes above `hi`.
+fn order<T: Real>(min: &mut Minimum<'_, T>, floor: f64) -> Result<f64, Error> {
+    let (mut lo, mut g_lo) = (0.0, f64::NEG_INFINITY);
+    let mut hi = 1.0;
+    for _ in 0..16 {
+        let mut g_hi = min.tracked(hi, floor) - floor;
+        while g_hi < 0.0 {
+            (lo, g_lo) = (hi, g_hi);
+            hi *= 2.0;
+            if hi > MAX_ORDER {
+                return Err(Error::Domain);
+            }
+            g_hi = min.tracked(hi, floor) - floor;
+        }
+        if !g_lo.is_finite() {
+            g_lo = min.tracked(lo, floor) - floor;
+        }
+        let mut side = 0i8;
+        for _ in 0..200 {
+            if hi - lo <= 1e-7 * hi {
+                break;
+            }
+            // The secant's root, kept inside the middle of the bracket.
+            let mut x = hi - g_hi * (hi - lo) / (g_hi - g_lo);
+            let (a, b) = (lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo));
+            if !(x > a) {
+                x = a;
+            }
+            if !(x < b) {
+                x = b;
+            }
+            if hi - lo <= 4e-7 * hi {
+                x = 0.5 * (lo + hi);
+            }
+            let g = min.tracked(x, floor) - floor;
+            if g >= 0.0 {
+                (hi, g_hi) = (x, g);
+                if side == 1 {
+                    g_lo *= 0.5;
+                }
+                side = 1;
+            } else {
+                (lo, g_lo) = (x, g);
+                if side == -1 {
+                    g_hi *= 0.5;
+                }
+                side = -1;
+            }
+        }
+        if min.full(hi) >= floor {
+            return Ok(hi);
+        }
+        // A basin the tracking missed: hi fails; look above it.
+        (lo, g_lo) = (hi, f64::NEG_INFINITY);
+        hi *= 1.0 + 1e-3;
+    }
+    Err(Error::Domain)
 }
