@@ -1,5 +1,6 @@
 //! The global minimum and maximum of a band-limited function on the unit sphere: exact for
-//! l <= 2 (a trust-region subproblem on the sphere), a documented search for higher bands.
+//! l <= 2 (a trust-region subproblem on the sphere), a grid search with Newton refinement
+//! and a Bernstein certificate for higher bands (`reconstruct::search`).
 
 use super::search::search_min;
 use crate::error::{Error, prefix};
@@ -295,14 +296,21 @@ fn extremum<T: Real>(lmax: usize, coeffs: &[T], sign: f64) -> Result<Extremum<T>
 /// rounding where the minimizer is unique (it is not, for example, for a zonal `Y_{2,0}`,
 /// whose minimum is the whole equator: one point of it is returned).
 ///
-/// For `3 <= lmax <= 64` it is a **search**, not a proof: `f` is sampled on a Fibonacci
-/// grid of `32 (lmax+1)^2` points (spacing about `0.63 / (lmax+1)` radians, a quarter of the
-/// distance between neighbouring extrema of a band-`lmax` function), and the best 8 grid
-/// points at least two spacings apart are refined by a compass search on the sphere down to
-/// `1e-9` radians. A basin narrower than the grid spacing can be missed. Cost: about
-/// `40 (lmax+1)^4` multiply-adds (measured on a shared x86-64 machine: 1.4 ms at lmax = 4,
-/// 4 ms at lmax = 8, 23 ms at lmax = 16; a few microseconds for lmax <= 2).
-/// No allocation; the stack holds a few dozen f64. Computed in f64, rounded once to `T`.
+/// For `3 <= lmax <= 64` it is a **search with a certificate** (`reconstruct::search`):
+/// `f` on a grid of `2 (lmax+1)` rings by `4 (lmax+1)` azimuths (spacing
+/// `pi / (2 (lmax+1))`) by separated sums, Newton's method on the sphere from the best 8
+/// grid points at least two spacings apart, then for every grid cell the lower bound
+/// `min(corners) - (G dt^2 + R dp^2)/8` from Bernstein's inequality (`G` bounds the second
+/// derivative along great circles, `R` along the ring); the cells whose bound is below the
+/// minimum found and that are more than two spacings from a refined minimum seed up to 8
+/// more Newton runs. Where no cell fails, the minimum is global to about `1e-12` of
+/// `sum_l sqrt((2l+1)/(4 pi)) |c_l|`; a second basin closer than two grid spacings to a
+/// refined one, or more than 8 failing regions, can still hide a lower value. Cost:
+/// `O(lmax^3)` for the grid and `O(lmax^2)` per Newton step (measured on a shared x86-64
+/// machine under load: 9 to 12 ms at lmax = 64, about 0.3 ms at lmax = 8; a few microseconds
+/// for lmax <= 2).
+/// No allocation; the stack holds two rings of the grid (f32 lower bounds) and one ring's
+/// Fourier coefficients, about 3 KiB. Computed in f64, rounded once to `T`.
 ///
 /// # Errors
 /// [`Error::LmaxTooLarge`] for `lmax > 64`, [`Error::BufferTooSmall`] when `coeffs` is
@@ -326,7 +334,7 @@ pub fn minimum<T: Real>(lmax: usize, coeffs: &[T]) -> Result<Extremum<T>, Error>
 
 /// The maximum over the unit sphere of `sum_{l <= lmax} sum_m c_{l,m} Y_{l,m}(n)` and a
 /// direction where it is taken: [`minimum`] of `-f`, with the same method, accuracy, cost
-/// and errors (exact for `lmax <= 2`, a search above).
+/// and errors (exact for `lmax <= 2`, a certified search above).
 ///
 /// ```
 /// let mut c = [0.0f32; 9];

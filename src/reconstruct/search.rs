@@ -230,12 +230,15 @@ fn offset(p: [f64; 3], (u, w): ([f64; 3], [f64; 3]), a: f64, b: f64) -> [f64; 3]
 }
 
 /// Newton's method on the sphere from `start` (see the module docs); `spacing` is the
-/// grid's. Returns the point and `f` there, never above `f(start)`.
+/// grid's. Returns the point and `f` there, never above `f(start)`. It stops when the step
+/// or the decrease the quadratic model predicts for it falls below `tol` (a ring of minima
+/// has no isolated minimizer to converge to).
 fn newton(
     lmax: usize,
     c: &impl Fn(usize, usize) -> f64,
     start: [f64; 3],
     spacing: f64,
+    tol: f64,
 ) -> ([f64; 3], f64) {
     let h = 1e-4 * spacing;
     let mut radius = spacing;
@@ -260,8 +263,9 @@ fn newton(
         }
         let (mut da, mut db) = (-(d * g[0] - b * g[1]) / det, -(a * g[1] - b * g[0]) / det);
         let step = libm::sqrt(da * da + db * db);
-        // Within about `step` of the minimizer: f is within (H/2) step^2 of its value.
-        if step < 1e-8 {
+        // Within about `step` of the minimizer: f is within (H/2) step^2 of its value,
+        // about the predicted decrease -(g . step) / 2.
+        if step < 1e-8 || -0.5 * (g[0] * da + g[1] * db) < tol {
             break;
         }
         if step > radius {
@@ -385,23 +389,21 @@ pub(crate) struct Minima {
 
 /// Newton's method from `p` for the grid of `lmax` (a local minimum near `p`).
 pub(crate) fn refine(lmax: usize, c: impl Fn(usize, usize) -> f64, p: [f64; 3]) -> ([f64; 3], f64) {
-    let (nt, _) = grid(lmax.min(EXTREMUM_LMAX));
+    let lmax = lmax.min(EXTREMUM_LMAX);
+    let (nt, _) = grid(lmax);
+    let (_, scale) = bounds(lmax, &c);
     newton(
-        lmax.min(EXTREMUM_LMAX),
+        lmax,
         &c,
         p,
         core::f64::consts::PI / nt as f64,
+        1e-14 * scale,
     )
 }
 
-/// [`search_min`], with every local minimum it refined.
-pub(crate) fn search(lmax: usize, c: impl Fn(usize, usize) -> f64) -> Minima {
-    let lmax = lmax.min(EXTREMUM_LMAX);
-    let (nt, np) = grid(lmax);
-    let spacing = core::f64::consts::PI / nt as f64;
-    let near = libm::cos(2.0 * spacing);
-    let (dt, dp) = (spacing, 2.0 * core::f64::consts::PI / np as f64);
-    // G, the meridian bound, and a rounding allowance.
+/// `(G, sum_l sqrt((2l+1)/(4 pi)) |c_l|)`: the bound on second derivatives along great
+/// circles and the bound on `|f|`.
+fn bounds(lmax: usize, c: &impl Fn(usize, usize) -> f64) -> (f64, f64) {
     let (mut g2, mut scale) = (0.0, 0.0);
     for l in 0..=lmax {
         let mut n2 = 0.0;
@@ -412,6 +414,18 @@ pub(crate) fn search(lmax: usize, c: impl Fn(usize, usize) -> f64) -> Minima {
         g2 += (l * l) as f64 * band;
         scale += band;
     }
+    (g2, scale)
+}
+
+/// [`search_min`], with every local minimum it refined.
+pub(crate) fn search(lmax: usize, c: impl Fn(usize, usize) -> f64) -> Minima {
+    let lmax = lmax.min(EXTREMUM_LMAX);
+    let (nt, np) = grid(lmax);
+    let spacing = core::f64::consts::PI / nt as f64;
+    let near = libm::cos(2.0 * spacing);
+    let (dt, dp) = (spacing, 2.0 * core::f64::consts::PI / np as f64);
+    // G, the meridian bound, and a rounding allowance.
+    let (g2, scale) = bounds(lmax, &c);
     let slack = 1e-12 * scale;
     let margin = |ra: f64, rb: f64| (g2 * dt * dt + ra.max(rb) * dp * dp) / 8.0;
     let dir = |j: usize, i: usize| {
@@ -492,7 +506,7 @@ pub(crate) fn search(lmax: usize, c: impl Fn(usize, usize) -> f64) -> Minima {
                   out: &mut ([f64; 3], f64),
                   found: &mut [([f64; 3], f64)],
                   count: &mut usize| {
-        let r = newton(lmax, &c, p, spacing);
+        let r = newton(lmax, &c, p, spacing, 1e-14 * scale);
         if let Some(slot) = found.get_mut(*count) {
             *slot = r;
             *count += 1;

@@ -65,7 +65,17 @@ impl<T: Real> Minimum<'_, T> {
         found.best.1
     }
 
+    /// Tracks the local minimum `(p, v)` unless one of the same value is tracked already
+    /// (the same basin, or its image under a symmetry of the function, such as the points
+    /// of a ring of minima), replacing the highest when all slots are taken.
     fn offer(&mut self, p: [f64; 3], v: f64) {
+        let tracked = self.tracked.get(..self.count).unwrap_or(&[]);
+        if tracked
+            .iter()
+            .any(|t| (t.1 - v).abs() <= 1e-9 * (t.1.abs() + v.abs()))
+        {
+            return;
+        }
         if self.count < TRACK {
             if let Some(t) = self.tracked.get_mut(self.count) {
                 *t = (p, v);
@@ -118,22 +128,27 @@ impl<T: Real> Minimum<'_, T> {
 /// coefficients (`A_hat_l L_{l,m}`, [`irradiance::convolve`](crate::irradiance::convolve)).
 ///
 /// Method: `delta = 0` is returned when the expansion already is `>= floor`; otherwise
-/// `delta` doubles from 1 until the windowed minimum is `>= floor`, then bisection narrows
-/// `[lo, hi]` (`lo` failing, `hi` passing) to `hi - lo <= 1e-7 hi`, and `hi` is returned:
-/// a window `1e-7` weaker in relative order fails. The minimum over the sphere is
-/// [`reconstruct::minimum`](crate::reconstruct::minimum)'s: exact for `lmax <= 2`, for `3 <= lmax <= 64` a Fibonacci-grid search of
-/// `32 (lmax+1)^2` points refined by compass search (see [`reconstruct::minimum`](crate::reconstruct::minimum): a basin narrower than
-/// the grid spacing `0.63/(lmax+1)` radians can be missed). The windowed mean is
-/// `c_{0,0} Y_{0,0}` for every `delta`, and the minimum never exceeds the mean, so a floor
-/// at or above the mean cannot be reached unless the expansion is constant.
-/// The bisection leaves the windowed minimum a little above `floor` (within about `5e-8` of
-/// the mean for the delta lights and studio scenes of `tests/reconstruct.rs`); the window
-/// is then rounded once to `T`, which in f32 can move the minimum by about `1e-7` of the
-/// mean, so pass a small positive floor if f32 results must be `>= 0` strictly.
+/// the order is bracketed by doubling from 1 and narrowed by regula falsi (Illinois) to
+/// `hi - lo <= 1e-7 hi`, `lo` failing and `hi` passing, and `hi` is returned: a window
+/// `1e-7` weaker in relative order fails. The minimum over the sphere is
+/// [`reconstruct::minimum`](crate::reconstruct::minimum)'s (exact for `lmax <= 2`; for
+/// `3 <= lmax <= 64` the certified grid search): searched in full at order 0 and at the
+/// final `hi`, and in between followed from the local minima found (up to 4 of distinct
+/// values) by Newton's method; a value below the floor proves an order fails, and when the
+/// final search finds a basin the tracking missed it joins the tracked ones and the
+/// narrowing resumes above `hi`. The windowed mean is `c_{0,0} Y_{0,0}` for every `delta`,
+/// and the minimum never exceeds the mean, so a floor at or above the mean cannot be
+/// reached unless the expansion is constant. The window leaves the windowed minimum a
+/// little above `floor` (within about `5e-8` of the mean for the delta lights and studio
+/// scenes of `tests/reconstruct.rs`); the window is then rounded once to `T`, which in f32
+/// can move the minimum by about `1e-7` of the mean, so pass a small positive floor if f32
+/// results must be `>= 0` strictly.
 ///
-/// Cost: about 25 + log2(delta) minimum computations: microseconds for `lmax <= 2`; on a
-/// shared x86-64 machine 28 ms at `lmax = 4`, 80 ms at `lmax = 8`, 0.6 s at `lmax = 16`. No allocation; the
-/// stack holds 65 window factors and a few dozen f64. Computed in f64.
+/// Cost: a few full searches and a few dozen Newton runs: microseconds for `lmax <= 2`;
+/// on a shared x86-64 machine under load about 3 ms at `lmax = 8` and 50 ms at `lmax = 64`
+/// for a delta light (whose rings of negative lobes take turns at being the lowest). No
+/// allocation; the stack holds the search's (about 3 KiB) and 65 window factors. Computed
+/// in f64.
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::LmaxTooLarge`] for `lmax > 64`,

@@ -168,8 +168,11 @@ unsafe fn dominant_impl<T: Real>(
 ///
 /// lmax <= 2: exact and global (the quadratic c + b.n + n^T Q n on the sphere, solved by a
 /// 3x3 eigen-decomposition and the secular equation of the trust-region subproblem).
-/// 3 <= lmax <= 64: a search (a Fibonacci grid of 32 (lmax+1)^2 points refined by compass
-/// search to 1e-9 rad), which can miss a basin narrower than 0.63/(lmax+1) rad.
+/// 3 <= lmax <= 64: a search with a certificate: f on a grid of 2 (lmax+1) x 4 (lmax+1)
+/// points (O(lmax^3)), Newton's method from the best points, and a lower bound on every grid
+/// cell from Bernstein's inequality; cells whose bound is below the minimum found seed more
+/// Newton runs (a second basin within two grid spacings of a refined one can be missed).
+/// About 10 ms at lmax 64, 0.3 ms at lmax 8.
 /// Returns SPHARM_ERR_LMAX_TOO_LARGE for lmax > 64, SPHARM_ERR_BUFFER_TOO_SMALL when
 /// coeffs_len < (lmax+1)^2, SPHARM_ERR_NON_FINITE for a NaN/Inf coefficient,
 /// SPHARM_ERR_NULL_POINTER / SPHARM_ERR_MISALIGNED for bad pointers. Nothing is written on

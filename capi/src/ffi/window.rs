@@ -298,9 +298,11 @@ pub unsafe extern "C" fn spharm_apply_window_f32(
 /// Automatic deringing (Sloan 2017): the smallest Cesaro order delta (cutoff lmax, see
 /// spharm_cesaro_window_f64) whose window w makes sum_{l,m} w_l coeffs[k] Y_k(n) >= floor
 /// in every direction. Writes w_0..w_lmax to window[0..lmax] and delta to *out_delta
-/// (0 when the coefficients already satisfy the floor; otherwise bisected to a relative
+/// (0 when the coefficients already satisfy the floor; otherwise narrowed to a relative
 /// 1e-7, so a 1e-7 weaker window fails). The minimum over the sphere is spharm_minimum_f64's
-/// (exact for lmax <= 2, a search above). Apply the window with spharm_apply_window_f64.
+/// (exact for lmax <= 2, a certified search above), followed between searches from the
+/// local minima found; about 3 ms at lmax 8 and 50 ms at lmax 64 for a delta light. Apply
+/// the window with spharm_apply_window_f64.
 /// To make irradiance non-negative pass convolved (irradiance) coefficients.
 /// Returns SPHARM_ERR_DOMAIN when the floor cannot be reached (the mean coeffs[0] Y_00 is
 /// not above it), SPHARM_ERR_LMAX_TOO_LARGE for lmax > 64, SPHARM_ERR_BUFFER_TOO_SMALL
