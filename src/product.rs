@@ -84,6 +84,9 @@ type Cplx<T> = [T; 2];
 /// Scratch complex values per input: `L + 1` Fourier orders at each node of a pair.
 const SCRATCH: usize = 2 * (LMAX_LIMIT + 1);
 
+/// Node pairs of [`matrix_by_nodes`]'s rule at most: `((2 L + L) / 2 + 1) / 2` rounded up.
+const NODES_MAX: usize = (3 * LMAX_LIMIT / 2 + 1).div_ceil(2);
+
 /// Calls `emit(l, Pbar_l^m(x))` for `l = m..=lmax`, from the sectoral `Pbar_m^m(x) = seed`,
 /// by the normalized column recurrence `Pbar_l = a_lm x Pbar_{l-1} - b_lm Pbar_{l-2}`.
 #[inline(always)]
@@ -428,9 +431,13 @@ pub fn multiply<T: Real>(
 /// the linear map "multiply by `g`, project back onto bands `0..=lmax`" (a transfer matrix,
 /// for example visibility or a BRDF slice), to apply many times. `M` is symmetric.
 ///
-/// Cost: one product per row, `O(lmax^2 L^3)` in all (row `j` costs as a product of band
-/// `l_j` by band `lmax_b`); measured as for [`multiply`] (f64): 4 us for `lmax = 2`, 25 us
-/// for 4, 0.8 ms for 8 (`lmax_b` the same). Stack as [`multiply`]; no allocation.
+/// Cost: for `lmax >= 3`, by quadrature entry by entry (`matrix_by_nodes`): the Legendre
+/// values and the Fourier coefficients of `g` at the `(2 lmax + lmax_b)/2 + 1` Gauss-Legendre
+/// nodes are kept in the matrix's own lower triangle, each upper entry is a dot product over
+/// the node pairs, and the lower triangle is mirrored last: `O(n^2 lmax)` for the `n^2`
+/// entries (measured on a shared x86-64 machine under load: 12 to 16 ms at `lmax = lmax_b =
+/// 32`, where the 1089 x 1089 matrix alone is 9.5 MB); for `lmax <= 2`, one product per
+/// row. Stack as [`multiply`]; no allocation.
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::LmaxTooLarge`] when `lmax` or `lmax_b` exceeds
@@ -465,10 +472,21 @@ pub fn multiply_matrix<T: Real>(
     if !b.iter().all(|v| v.is_finite()) {
         return Err(Error::NonFinite);
     }
+    if !matrix_by_nodes(lmax, lmax_b, b, out) {
+        matrix_by_rows(lmax, lmax_b, b, out);
+    }
+    Ok(())
+}
+
+/// [`multiply_matrix`] one product per row (row `j` is the product of `Y_j` with `g`):
+/// `O(lmax^2 L^3)`, for the small band limits whose matrix is too small to hold the
+/// scratch of [`matrix_by_nodes`].
+#[inline(never)]
+fn matrix_by_rows<T: Real>(lmax: usize, lmax_b: usize, b: &[T], out: &mut [T]) {
+    let n = (lmax + 1) * (lmax + 1);
     let mut sa = [[T::ZERO; 2]; SCRATCH];
     let mut sb = [[T::ZERO; 2]; SCRATCH];
-    // Row j is column j (M is symmetric): the product of Y_j with g.
-    for (j, row) in out.chunks_exact_mut(n).enumerate() {
+    for (j, row) in out.chunks_exact_mut(n.max(1)).enumerate() {
         let unit = move |k: usize| if k == j { T::ONE } else { T::ZERO };
         let lj = j.isqrt();
         kernel(
@@ -481,7 +499,227 @@ pub fn multiply_matrix<T: Real>(
             (&mut sa, &mut sb),
         );
     }
-    Ok(())
+}
+
+/// Where [`matrix_by_nodes`] keeps its vectors of `q` node values: vector `v` is
+/// `out[row * n + col ..][..q]` in the strictly lower triangle of the matrix, filled from the
+/// last row up (row `r` holds `r / q` of them), which the upper triangle never touches and
+/// the final mirroring overwrites.
+struct Lower {
+    n: usize,
+    q: usize,
+}
+
+impl Lower {
+    /// The start of vector `v`, or `None` when the lower triangle is too small.
+    fn at(&self, v: usize) -> Option<usize> {
+        let (n, q) = (self.n, self.q.max(1));
+        let mut v = v;
+        let mut row = n.checked_sub(1)?;
+        loop {
+            let per = row / q;
+            if v < per {
+                return Some(row * n + v * q);
+            }
+            v -= per;
+            row = row.checked_sub(1)?;
+            if row == 0 {
+                return None;
+            }
+        }
+    }
+}
+
+/// [`multiply_matrix`] by quadrature, entry by entry:
+///
+/// ```text
+/// M[(l1,m1)][(l2,m2)] = sum over node pairs +-z of w P_l1^|m1|(z) P_l2^|m2|(z)
+///                       (I(z) + (-1)^(l1+|m1|+l2+|m2|) I(-z)),
+/// I(z) = integral over p of t_m1(p) t_m2(p) g(z, p)
+/// ```
+///
+/// with the `n = (2 lmax + lmax_b)/2 + 1`-point Gauss-Legendre rule (exact: the `z`
+/// integrand has degree `l1 + l2 + l_g`), `t_m` the azimuthal factors (`cos`, 1, `sin`) and
+/// `I` from the Fourier coefficients of `g` at `z` by the product formulas of `cos` and
+/// `sin` (orders `|m1| + |m2|` and `||m1| - |m2||`). The Legendre values and Fourier
+/// coefficients at every node are computed once and kept in the matrix's own lower triangle
+/// ([`Lower`]); each upper entry is then a dot product over the nodes, written once, and the
+/// lower triangle is mirrored last. `O(n^2 lmax)` multiply-adds for `n^2` entries.
+/// Returns false (nothing written) when the lower triangle cannot hold the vectors.
+#[inline(never)]
+fn matrix_by_nodes<T: Real>(lmax: usize, lmax_b: usize, b: &[T], out: &mut [T]) -> bool {
+    let n = (lmax + 1) * (lmax + 1);
+    let nodes = (2 * lmax + lmax_b) / 2 + 1;
+    let q = nodes.div_ceil(2);
+    let legendre = (lmax + 1) * (lmax + 2) / 2;
+    // Vectors: P_l^m for (l, m) (triangular index), then [C+, C-, S+, S-] for each order.
+    let fourier = legendre;
+    let total = fourier + 4 * (lmax_b + 1);
+    let lower = Lower { n, q };
+    let fits = total
+        .checked_sub(1)
+        .and_then(|last| lower.at(last))
+        .is_some_and(|start| start + q <= n * n);
+    if !fits || lmax < 3 {
+        return false;
+    }
+    let tri = |l: usize, m: usize| l * (l + 1) / 2 + m;
+    // Node values.
+    let mut weights = [0.0f64; NODES_MAX];
+    let (mut gp, mut gm) = ([[T::ZERO; 2]; SCRATCH], [[T::ZERO; 2]; SCRATCH]);
+    for i in 0..q {
+        let Some((x, w)) = crate::quadrature::gauss_legendre(nodes, i) else {
+            continue;
+        };
+        // The middle node of an odd rule counts once: half its weight at "each" of +-x.
+        let w = if 2 * i + 1 == nodes { 0.5 * w } else { w };
+        if let Some(slot) = weights.get_mut(i) {
+            *slot = w;
+        }
+        let s = libm::sqrt((1.0 - x) * (1.0 + x));
+        let (xt, st) = (T::from_f64(x), T::from_f64(s));
+        synthesize(lmax_b, slice_coeffs(b), xt, st, &mut gp, &mut gm);
+        for m in 0..=lmax_b {
+            let (p, mm) = (gp.get(m).copied(), gm.get(m).copied());
+            let (Some(p), Some(mm)) = (p, mm) else {
+                continue;
+            };
+            for (c, v) in [p[0], mm[0], p[1], mm[1]].into_iter().enumerate() {
+                if let Some(o) = lower
+                    .at(fourier + 4 * m + c)
+                    .and_then(|a| out.get_mut(a + i))
+                {
+                    *o = v;
+                }
+            }
+        }
+        let mut sec = Sectoral::new(st);
+        for m in 0..=lmax {
+            let seed = sec.next(m);
+            column(m, lmax, xt, seed, |l, v| {
+                if let Some(o) = lower.at(tri(l, m)).and_then(|a| out.get_mut(a + i)) {
+                    *o = v;
+                }
+            });
+        }
+    }
+    // A vector of node values, as f64 (zeros past the matrix, never the case once it fits).
+    let vector = |out: &[T], v: usize| -> [f64; NODES_MAX] {
+        let mut r = [0.0f64; NODES_MAX];
+        if let Some(src) = lower.at(v).and_then(|a| out.get(a..a + q)) {
+            for (d, x) in r.iter_mut().zip(src) {
+                *d = x.to_f64();
+            }
+        }
+        r
+    };
+    let half_pi = core::f64::consts::FRAC_PI_2;
+    // For each pair of signed orders (m1, m2): the node factors w (I(z) +- I(-z)), then the
+    // entries of those orders.
+    for m1 in -(lmax as isize)..=lmax as isize {
+        for m2 in m1..=lmax as isize {
+            let (u, v) = (m1.unsigned_abs(), m2.unsigned_abs());
+            let (sum, dif) = (u + v, u.abs_diff(v));
+            let sgn = if u >= v { 1.0 } else { -1.0 };
+            // C'_m (0 past lmax_b; C'_0 = 2 C_0 as synthesized) and S_m at +z (t = 0) and -z.
+            let c_of = |m: usize, t: usize| {
+                if m > lmax_b {
+                    [0.0; NODES_MAX]
+                } else {
+                    vector(out, fourier + 4 * m + t)
+                }
+            };
+            let s_of = |m: usize, t: usize| {
+                if m > lmax_b || m == 0 {
+                    [0.0; NODES_MAX]
+                } else {
+                    vector(out, fourier + 4 * m + 2 + t)
+                }
+            };
+            // I / (pi / 2) from the product formulas of cos and sin (t_0 = 1 = cos 0 p).
+            let factor = |t: usize| -> [f64; NODES_MAX] {
+                let (x, y, sg) = match (m1 >= 0, m2 >= 0) {
+                    (true, true) => (c_of(dif, t), c_of(sum, t), 1.0),
+                    (false, false) => (c_of(dif, t), c_of(sum, t), -1.0),
+                    // cos(u p) sin(v p) = (sin(sum p) - sign(u - v) sin(dif p)) / 2.
+                    (true, false) => (s_of(sum, t), s_of(dif, t), -sgn),
+                    (false, true) => (s_of(sum, t), s_of(dif, t), sgn),
+                };
+                let mut r = [0.0; NODES_MAX];
+                for ((d, a), b) in r.iter_mut().zip(x).zip(y) {
+                    *d = a + sg * b;
+                }
+                r
+            };
+            let (plus, minus) = (factor(0), factor(1));
+            let mut even = [0.0f64; NODES_MAX];
+            let mut odd = [0.0f64; NODES_MAX];
+            for i in 0..q.min(NODES_MAX) {
+                let w = weights[i] * half_pi;
+                even[i] = w * (plus[i] + minus[i]);
+                odd[i] = w * (plus[i] - minus[i]);
+            }
+            // Where the vectors P_l2^v start.
+            let mut starts = [usize::MAX; LMAX_LIMIT + 1];
+            for (l2, st) in starts.iter_mut().enumerate().skip(v).take(lmax + 1 - v) {
+                *st = lower.at(tri(l2, v)).unwrap_or(usize::MAX);
+            }
+            for l1 in u..=lmax {
+                let k = ((l1 * l1 + l1) as isize + m1) as usize;
+                let p1 = vector(out, tri(l1, u));
+                let mut pe = [0.0f64; NODES_MAX];
+                let mut po = [0.0f64; NODES_MAX];
+                for i in 0..NODES_MAX {
+                    pe[i] = p1[i] * even[i];
+                    po[i] = p1[i] * odd[i];
+                }
+                for l2 in v..=lmax {
+                    let j = ((l2 * l2 + l2) as isize + m2) as usize;
+                    if m1 == m2 && j < k {
+                        continue;
+                    }
+                    let f = if (l1 + u + l2 + v) % 2 == 0 { &pe } else { &po };
+                    let f = f.get(..q).unwrap_or(&[]);
+                    // Four partial sums: short dependency chains.
+                    let mut acc = [0.0f64; 4];
+                    let a = starts.get(l2).copied().unwrap_or(usize::MAX);
+                    if let Some(p2) = out.get(a..a.saturating_add(q)) {
+                        let (fc, pc) = (f.chunks_exact(4), p2.chunks_exact(4));
+                        let (fr, pr) = (fc.remainder(), pc.remainder());
+                        for (fv, pv) in fc.zip(pc) {
+                            for t in 0..4 {
+                                acc[t] += fv[t] * pv[t].to_f64();
+                            }
+                        }
+                        for (t, (fi, x)) in fr.iter().zip(pr).enumerate() {
+                            acc[t] += fi * x.to_f64();
+                        }
+                    }
+                    let acc = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+                    let (r, c) = if k <= j { (k, j) } else { (j, k) };
+                    if let Some(o) = out.get_mut(r * n + c) {
+                        *o = T::from_f64(acc);
+                    }
+                }
+            }
+        }
+    }
+    // The lower triangle from the upper, in tiles (a transpose that stays in cache).
+    const TILE: usize = 32;
+    for r0 in (0..n).step_by(TILE) {
+        for c0 in (0..=r0).step_by(TILE) {
+            for r in r0..(r0 + TILE).min(n) {
+                for c in c0..(c0 + TILE).min(r) {
+                    if let Some(v) = out.get(c * n + r).copied() {
+                        if let Some(o) = out.get_mut(r * n + c) {
+                            *o = v;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    true
 }
 
 /// [`kernel`] with scratch the size of the inputs, for the const form above band 32.

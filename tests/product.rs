@@ -331,7 +331,7 @@ fn const_form_above_the_runtime_limit() {
 #[test]
 fn product_matrix_applies_the_product() {
     let mut rng = Rng::new(11);
-    for (l, lb) in [(0, 3), (2, 2), (4, 6), (8, 3)] {
+    for (l, lb) in [(0, 3), (2, 2), (3, 1), (4, 6), (8, 3), (12, 12), (16, 5)] {
         let b = random(&mut rng, lb);
         let n = count(l);
         let mut m = vec![0.0; n * n];

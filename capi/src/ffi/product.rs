@@ -242,7 +242,8 @@ pub unsafe extern "C" fn spharm_multiply_l2_f32(
 /// integral Y_k Y_j g, n = (lmax+1)^2 (row-major, symmetric), so that for every a of bands
 /// 0..=lmax the matrix-vector product out * a equals spharm_multiply_f64(lmax, a, n,
 /// lmax_b, b, b_len, lmax, result, n): "multiply by g, project onto bands 0..=lmax", to
-/// apply many times. One product per row (cost O(lmax^2 L^3)); stack as spharm_multiply_f64.
+/// apply many times. By quadrature entry by entry, O(n^2 lmax) (about 15 ms at lmax 32 on
+/// x86-64; the matrix itself is 9.5 MB there); stack as spharm_multiply_f64.
 ///
 /// Reads b[0 .. (lmax_b+1)^2), writes out[0 .. n*n). Errors, in order of checking:
 /// SPHARM_ERR_NULL_POINTER, SPHARM_ERR_MISALIGNED, SPHARM_ERR_BAD_LENGTH for a bad pointer
