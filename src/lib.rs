@@ -69,6 +69,7 @@ mod error;
 mod index;
 mod kernels;
 mod real;
+mod trig;
 
 pub mod basis;
 pub mod coeffs;

@@ -204,7 +204,7 @@ pub fn cone<T: Real>(
         return Err(Error::Domain);
     }
     // 1 - cos(a) = 2 sin^2(a/2), without cancellation for small cones.
-    let half = libm::sin(0.5 * a);
+    let half = crate::trig::sin(0.5 * a);
     add_cap(lmax, dir, 2.0 * half * half, r, coeffs)
 }
 

@@ -47,7 +47,7 @@ pub fn gauss_legendre(n: usize, i: usize) -> Option<(f64, f64)> {
         let one_minus = (1.0 - x) * (1.0 + x);
         (p, nf * (q - x * p) / one_minus, one_minus)
     };
-    let mut x = libm::cos(core::f64::consts::PI * (i as f64 + 0.75) / (nf + 0.5));
+    let mut x = crate::trig::cos(core::f64::consts::PI * (i as f64 + 0.75) / (nf + 0.5));
     let mut last = false;
     for _ in 0..16 {
         let (p, dp, _) = derivative(x);

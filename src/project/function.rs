@@ -6,6 +6,7 @@ use super::sink::{self, Block, Produce, Sink};
 use crate::error::{Error, prefix_mut};
 use crate::index::checked_count;
 use crate::real::Real;
+use crate::trig;
 
 /// Projects a function given as a callback of the unit direction onto bands `0..=lmax`,
 /// by Gauss-Legendre quadrature in `z` (`nodes` points) times the uniform rule in the
@@ -132,11 +133,11 @@ fn ring_points(
     visit((1.0, 0.0), [Some(dir((1.0, 0.0))), None]);
     visit((-1.0, 0.0), [Some(dir((-1.0, 0.0))), None]);
     let dphi = core::f64::consts::PI / nodes as f64;
-    let (s1, c1) = libm::sincos(dphi);
+    let (s1, c1) = trig::sincos(dphi);
     let mut one = (1.0, 0.0);
     for j in 1..nodes {
         one = if (j - 1) % ANCHOR == 0 {
-            let (sp, cp) = libm::sincos(dphi * j as f64);
+            let (sp, cp) = trig::sincos(dphi * j as f64);
             (cp, sp)
         } else {
             (one.0 * c1 - one.1 * s1, one.1 * c1 + one.0 * s1)
@@ -157,8 +158,12 @@ fn ring_sums<T: Real>(
     m0: usize,
     mb: usize,
 ) -> [[f64; 2]; ORDERS] {
-    let dphi = core::f64::consts::PI / nodes as f64;
-    let (sm0, cm0) = libm::sincos(m0 as f64 * dphi);
+    // e^(i pi n / nodes), the turns reduced exactly in integers first.
+    let turn = |n: u64| {
+        let w = nodes as u64;
+        trig::sincos(core::f64::consts::PI * (n % (2 * w)) as f64 / w as f64)
+    };
+    let (sm0, cm0) = turn(m0 as u64);
     let mut sums = [[0.0f64; 2]; ORDERS];
     let mut first = (1.0, 0.0);
     let mut j = 0usize;
@@ -174,7 +179,7 @@ fn ring_sums<T: Real>(
             0 => (1.0, 0.0),
             1 => (if m0 % 2 == 0 { 1.0 } else { -1.0 }, 0.0),
             _ if (j - 2) % ANCHOR == 0 => {
-                let (sq, cq) = libm::sincos((m0 as f64 * dphi) * (j - 1) as f64);
+                let (sq, cq) = turn(m0 as u64 * (j - 1) as u64);
                 (cq, sq)
             }
             _ => (first.0 * cm0 - first.1 * sm0, first.1 * cm0 + first.0 * sm0),

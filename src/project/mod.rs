@@ -69,6 +69,10 @@ mod tests {
             (0, 5, 3, 2),
             (1, 6, 6, 1),
             (5, 64, 16, 3),
+            // Several tiles of row pairs (and, in f32, several passes).
+            (16, 24, 40, 3),
+            (9, 36, 33, 1),
+            (12, 8, 120, 4),
         ] {
             let n = (lmax + 1) * (lmax + 1);
             let px = pixels(w * h * ch, (lmax * 1000 + w * 10 + h) as u64);

@@ -30,6 +30,7 @@
 use super::ring::Ring;
 use super::sink::{Block, Produce, Sink};
 use crate::real::Real;
+use crate::trig;
 
 /// Folded columns per chunk (and entries of the azimuth tables).
 pub(super) const CHUNK: usize = 8;
@@ -53,17 +54,22 @@ struct Order {
 impl Order {
     /// The tables of order `m` for `width` columns of `dp = 2 pi / width`.
     fn new(m: usize, width: usize) -> Self {
-        let dp = 2.0 * core::f64::consts::PI / width as f64;
+        // e^(2 pi i n / width), the turns reduced exactly in integers first.
+        let w = width.max(1);
+        let turn = |n: u64| {
+            let (n, w) = (n % (2 * w as u64), w as u64);
+            trig::sincos(core::f64::consts::PI * n as f64 / w as f64)
+        };
         let (mut cos, mut sin) = ([0.0; CHUNK], [0.0; CHUNK]);
         let used = CHUNK.min(width / 2 + 1);
         for (r, (c, s)) in cos.iter_mut().zip(&mut sin).enumerate().take(used) {
-            (*s, *c) = libm::sincos((m * r) as f64 * dp);
+            (*s, *c) = turn(2 * m as u64 * r as u64);
         }
         let offset = [cos, sin];
         // m p_0 = m (-pi + dp/2): cos and sin of m dp/2 with the sign (-1)^m (exact).
-        let (s, c) = libm::sincos(m as f64 * 0.5 * dp);
+        let (s, c) = turn(m as u64);
         let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
-        let (ss, cs) = libm::sincos((m * CHUNK) as f64 * dp);
+        let (ss, cs) = turn(2 * (m * CHUNK) as u64);
         Order {
             offset,
             start: (sign * c, sign * s),
@@ -218,7 +224,7 @@ fn sweep<T: Real, const C: usize, const S: usize>(
     let pi = core::f64::consts::PI;
     let dphi = 2.0 * pi / width as f64;
     let dtheta = pi / height as f64;
-    let sin_half = libm::sin(0.5 * dtheta);
+    let sin_half = trig::sin(0.5 * dtheta);
     let row_len = (width * channels).max(1);
     let row = |j: usize| pixels.get(j * row_len..(j + 1) * row_len).unwrap_or(&[]);
     let one = Order::new(1, width);
@@ -229,11 +235,13 @@ fn sweep<T: Real, const C: usize, const S: usize>(
         let mut rings = [Ring::new(0.0, 1.0, 0.0); TILE];
         for (r, ring) in rings.iter_mut().enumerate().take(end - start) {
             let theta = dtheta * ((start + r) as f64 + 0.5);
-            let (st, ct) = libm::sincos(theta);
+            let (st, ct) = trig::sincos(theta);
             // cos t_j - cos t_{j+1} = 2 sin(t_centre) sin(dt/2), without cancellation.
             *ring = Ring::new(ct, st, dphi * 2.0 * st * sin_half);
             ring.advance_to(a);
         }
+        // The tile's rings start at the pass's first output.
+        sink.begin();
         let mut m0 = a;
         while m0 < b {
             let first = Order::new(m0.max(1), width);

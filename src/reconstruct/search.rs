@@ -33,6 +33,7 @@
 use super::minimum::EXTREMUM_LMAX;
 use crate::legendre::recurrence::coefficients;
 use crate::project::ring::Ring;
+use crate::trig;
 
 /// Orders of a ring's Fourier expansion (`lmax <= EXTREMUM_LMAX`).
 const NM: usize = EXTREMUM_LMAX + 1;
@@ -76,7 +77,7 @@ fn ring_values(
     let q = np / 4;
     let dp = 2.0 * core::f64::consts::PI / np as f64;
     for i in 0..=q {
-        let (s1, c1) = libm::sincos(dp * i as f64);
+        let (s1, c1) = trig::sincos(dp * i as f64);
         // [even m, odd m] parts of the cosine and sine sums.
         let (mut cs, mut sn) = ([0.0f64; 2], [0.0f64; 2]);
         let (mut cm, mut sm) = (1.0f64, 0.0f64);
@@ -351,7 +352,7 @@ fn scan(lmax: usize, c: &impl Fn(usize, usize) -> f64, mut visit: impl FnMut(Eve
     let (nt, np) = grid(lmax);
     let dt = core::f64::consts::PI / nt as f64;
     for j in 0..nt {
-        let (s, z) = libm::sincos(dt * (j as f64 + 0.5));
+        let (s, z) = trig::sincos(dt * (j as f64 + 0.5));
         let f = ring_fourier(lmax, c, z, s);
         let r = ring_values(lmax, &f, np, |i, v| visit(Event::Point(j, i, v)));
         visit(Event::Ring(j, r));
@@ -429,8 +430,8 @@ pub(crate) fn search(lmax: usize, c: impl Fn(usize, usize) -> f64) -> Minima {
     let slack = 1e-12 * scale;
     let margin = |ra: f64, rb: f64| (g2 * dt * dt + ra.max(rb) * dp * dp) / 8.0;
     let dir = |j: usize, i: usize| {
-        let (s, z) = libm::sincos(dt * (j as f64 + 0.5));
-        let (sp, cp) = libm::sincos(dp * (i % np) as f64);
+        let (s, z) = trig::sincos(dt * (j as f64 + 0.5));
+        let (sp, cp) = trig::sincos(dp * (i % np) as f64);
         [s * cp, s * sp, z]
     };
     // One sweep of the grid: the best points by value, and the cells whose lower bound is

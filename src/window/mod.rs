@@ -106,7 +106,8 @@ pub fn hann<T: Real>(lmax: usize, cutoff: usize, out: &mut [T]) -> Result<(), Er
         if l > cutoff {
             0.0
         } else {
-            let c = <f64 as Real>::cos(PI * l as f64 / width);
+            // At most pi/2: no large-argument reduction.
+            let c = crate::trig::cos(PI * l as f64 / width);
             c * c
         }
     });
@@ -138,7 +139,8 @@ pub fn lanczos<T: Real>(lmax: usize, cutoff: usize, out: &mut [T]) -> Result<(),
             1.0
         } else {
             let x = PI * l as f64 / width;
-            (<f64 as Real>::sin(x) / x).max(0.0)
+            // At most pi: no large-argument reduction.
+            (crate::trig::sin(x) / x).max(0.0)
         }
     });
     Ok(())
