@@ -13,7 +13,7 @@
 #    the call graph of the disassembly.
 # 3. Instructions executed per call on the Cortex-M4F: size-probes/icount.c on QEMU's
 #    mps2-an386 with -icount shift=10 (CMSDK timer0 ticks / 25.6).
-# 4. The goals, met or not.
+# 4. The goals, met or not, the stack goals export by export.
 # Needs what embedded/run.sh installs, and a nightly toolchain for step 2 (installed with
 # rustup here when missing). Takes about two minutes.
 set -euo pipefail
@@ -130,6 +130,26 @@ for opt in s 3; do
     done < <(grep -E '^icount spharm_' "$out_dir/icount-$opt.log")
 done
 
+# The stack goals: the l <= 2 paths and the everyday per-direction calls within 512 bytes,
+# the image projections within 2 KiB, everything else within 1 KiB.
+stack_group() { # export -> small / image / rest
+    case $1 in
+    *_l2_* | *_l2 | spharm_eval_f32 | spharm_eval_f64 | spharm_irradiance_f32 | \
+        spharm_irradiance_f64 | spharm_rotate_f32 | spharm_rotate_f64 | \
+        spharm_project_directional_* | spharm_convolve_*) echo small ;;
+    spharm_project_equirect_* | spharm_project_cubemap_*) echo image ;;
+    *) echo rest ;;
+    esac
+}
+stack_limit() { case $1 in small) echo 512 ;; image) echo 2048 ;; *) echo 1024 ;; esac; }
+stack_goal() {
+    case $1 in
+    small) echo "<= 512 B: the l <= 2 paths, eval, irradiance, rotate, project_directional, convolve" ;;
+    image) echo "<= 2 KiB: the image projections" ;;
+    *) echo "<= 1 KiB: every other export" ;;
+    esac
+}
+
 verdict() { # value limit -> "met" / "not met"
     awk -v v="$1" -v l="$2" 'BEGIN { print (v + 0 < l + 0) ? "met" : "not met" }'
 }
@@ -215,6 +235,25 @@ over_512() { # opt [suffix] -> count of exports (ending in suffix) above 512 byt
     echo
     sort -t$'\t' -k2,2nr "$out_dir/stack-3.tsv" | awk 'NR <= 6' |
         awk -F'\t' '{ printf "- `%s` %s: %s\n", $1, $2, $4 }'
+    echo
+    echo "**Stack against the goals** (opt-level s, worst over both precisions; these frames do"
+    echo "not depend on \`lmax\`, so the l <= 8 goal is the goal at every band limit):"
+    echo
+    echo "| goal | exports | largest | over the goal | |"
+    echo "| --- | ---: | --- | --- | --- |"
+    for group in small image rest; do
+        n_in=0 worst=0 worst_name="" over=""
+        for s in $exports; do
+            [[ $(stack_group "$s") == "$group" ]] || continue
+            b=${stack[${s}s]%% *}
+            n_in=$((n_in + 1))
+            if ((b > worst)); then worst=$b worst_name=$s; fi
+            ((b > $(stack_limit "$group"))) && over+="\`$s\` $b, "
+        done
+        verdict=met
+        [[ -n $over ]] && verdict="not met"
+        echo "| $(stack_goal "$group") | $n_in | $worst (\`$worst_name\`) | ${over%, } | $verdict |"
+    done
     echo
     b_s=${flash[bs]}
     read -r ms_bytes ms_name < <(max_stack s)

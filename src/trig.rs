@@ -20,7 +20,7 @@ const P2: f64 = 6.077_100_506_303_966e-11;
 /// The next 53 bits of `pi/2`.
 const P3: f64 = 2.022_266_248_795_950_6e-21;
 /// `2/pi`.
-const TWO_OVER_PI: f64 = 0.636_619_772_367_581_34;
+const TWO_OVER_PI: f64 = core::f64::consts::FRAC_2_PI;
 
 /// `(-1)^n / (2n+1)!`, `n = 1..=9`.
 const SIN: [f64; 9] = [
@@ -50,7 +50,7 @@ const COS: [f64; 9] = [
 /// `(sin x, cos x)` for `|x| <= BOUND`; NaN outside (and for NaN).
 #[inline]
 pub(crate) fn sincos(x: f64) -> (f64, f64) {
-    if !(x.abs() <= BOUND) {
+    if x.is_nan() || x.abs() > BOUND {
         return (f64::NAN, f64::NAN);
     }
     // The nearest integer to x 2/pi (|x 2/pi| < 2^21: the 1.5 2^52 shift rounds it).
@@ -99,7 +99,6 @@ mod tests {
         assert_eq!(P1.to_bits() & 0xf_ffff, 0, "P1 has 33 bits");
         assert_eq!(P2.to_bits() & 0xf_ffff, 0, "P2 has 33 bits");
         assert!((BOUND - (1u64 << 20) as f64 * h).abs() <= 1e-9);
-        assert_eq!(TWO_OVER_PI, core::f64::consts::FRAC_2_PI);
         let mut f = 1.0f64;
         for n in 1..=9 {
             f *= ((2 * n) * (2 * n + 1)) as f64;

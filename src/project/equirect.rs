@@ -19,15 +19,18 @@ use crate::real::Real;
 ///
 /// Computed by rows (the grid is separable): each row's Fourier sums
 /// `sum_i pixel_c(i) (cos m p_i, sin m p_i)`, `m = 0..=lmax`, are the only per-pixel work
-/// (about `lmax + 1` f64 multiply-adds per pixel and channel, half the columns folded onto
-/// the other half by the symmetry `p_{W-1-i} = -p_i`), then one basis evaluation per row
-/// combines them. Accumulates in f64 whatever `T` is, in stack accumulators of fixed size
-/// (256 values; about 4 KiB of stack in all, see `project/equirect.rs`), so outputs of more than 256 values
-/// (`channels * (lmax+1)^2`) take several passes over the image; each pass sweeps the image
-/// once per 3 orders `m`. Up to 256 outputs, the finiteness check rides on the row sums (no
-/// separate pass over the pixels). Accuracy: exact (to rounding) for the pixel-centre rule,
-/// equal to the pixel-by-pixel sum to about 2e-15 of `sum |pixel| * solid angle * max |Y_l|`;
-/// for a band-limited function the rule's error falls like `1/H^2`.
+/// (about `lmax + 1` f64 multiply-adds per pixel and channel, four columns folded into one
+/// by the symmetries `p -> -p` and `p -> p + pi` when the width is divisible by 4, two
+/// otherwise), then one Legendre column per order and pair of mirror rows spreads them over
+/// the bands. Sums are accumulated in f64 whatever `T` is, in `out` itself: f64 outputs in
+/// their own slots in one sweep of the image (rows in tiles of 16, the orders 4 at a time),
+/// f32 outputs as pairs of f32 (about 48 significant bits) in a few sweeps
+/// (`project::sink`). Cost: `O(W H channels lmax + H channels lmax^2)` (measured on a shared
+/// x86-64 machine under load, 1024 x 512 x 3: 9 ms at `lmax = 8`; at `lmax = 64` 55 ms in
+/// f64 and 75 ms in f32). Every pixel is checked finite first. Accuracy: exact (to rounding)
+/// for the pixel-centre rule, equal to the pixel-by-pixel sum to about 2e-15 of
+/// `sum |pixel| * solid angle * max |Y_l|`; for a band-limited function the rule's error
+/// falls like `1/H^2`.
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::BadImage`] for a zero width, height or channel

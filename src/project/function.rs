@@ -14,13 +14,20 @@ use crate::trig;
 ///
 /// The rule integrates polynomials on the sphere of degree `2 nodes - 1` exactly, so the
 /// projection is exact (to rounding) when `f` is band-limited to degree
-/// `2 nodes - 1 - lmax`; choose `nodes >= (degree + lmax) / 2 + 1`. `f` is called
-/// `2 nodes^2` times per pass; outputs beyond 256 values take several passes.
-/// Cost per pass: `2 nodes^2` callback calls and basis evaluations.
+/// `2 nodes - 1 - lmax`; choose `nodes >= (degree + lmax) / 2 + 1`.
+///
+/// Computed by rings (`project::ring`): each ring of constant `z` is reduced to its Fourier
+/// sums for up to 32 orders at a time (`O(nodes lmax)` per ring, no trigonometry per point)
+/// and one Legendre column per order then spreads them over the bands (`O(lmax^2)` per
+/// ring), summed in `out` itself (f64 outputs; f32 outputs as pairs of f32, in a few passes).
+/// Cost: `O(nodes^2 lmax + nodes lmax^2)`; `f` is called `2 nodes^2` times to check every
+/// value before anything is written, then `2 nodes^2` times per sweep of 32 orders
+/// (measured on a shared x86-64 machine under load, with a trivial callback: 7 ms in f64 and
+/// 12 ms in f32 at `lmax = 64`, 130 nodes; 40 us at `lmax = 8`, 18 nodes).
 ///
 /// # Errors
-/// [`Error::Callback`] when `f` returns NaN or infinity (checked on the first pass, before
-/// anything is written; a non-deterministic `f` failing on a later pass leaves `out` partly
+/// [`Error::Callback`] when `f` returns NaN or infinity (every value is checked before
+/// anything is written; a non-deterministic `f` failing on a later call leaves `out` partly
 /// written), [`Error::BufferTooSmall`], [`Error::LmaxTooLarge`], [`Error::Domain`] for
 /// `nodes` of 0 or above 2^24.
 ///
@@ -40,9 +47,9 @@ pub fn function<T: Real>(
     function_into(lmax, nodes, f, |n| prefix_mut(out, n))
 }
 
-/// [`function`] with the output obtained only once the first pass (every callback value
-/// checked, the first 256 outputs accumulated) has succeeded: `out((lmax+1)^2)` is called
-/// once. This is how the C ABI keeps a caller's buffer untouched when the callback fails.
+/// [`function`] with the output obtained only once every callback value has been checked:
+/// `out((lmax+1)^2)` is called once. This is how the C ABI keeps a caller's buffer untouched
+/// when the callback fails.
 #[doc(hidden)]
 pub fn function_into<'a, T: Real>(
     lmax: usize,
@@ -71,7 +78,16 @@ pub fn function_into<'a, T: Real>(
         }
     }
     let out = prefix_mut(out(n)?, n)?;
-    sink::run(lmax, 1, out, &mut Rings { f, nodes });
+    let mut rings = Rings {
+        f,
+        nodes,
+        bad: false,
+    };
+    sink::run(lmax, 1, out, &mut rings);
+    // A callback that was finite at every point the first time but not the next.
+    if rings.bad {
+        return Err(Error::Callback);
+    }
     Ok(())
 }
 
@@ -80,6 +96,8 @@ pub fn function_into<'a, T: Real>(
 struct Rings<F> {
     f: F,
     nodes: usize,
+    /// A value was not finite (read as 0).
+    bad: bool,
 }
 
 impl<T: Real, F: FnMut([T; 3]) -> T> Produce<T> for Rings<F> {
@@ -98,7 +116,7 @@ impl<T: Real, F: FnMut([T; 3]) -> T> Produce<T> for Rings<F> {
             let mut m0 = a;
             while m0 < b {
                 let mb = ORDERS.min(b - m0);
-                let sums = ring_sums(&mut self.f, nodes, z, s, m0, mb);
+                let sums = ring_sums(&mut self.f, nodes, z, s, m0, mb, &mut self.bad);
                 for (mi, sm) in sums.iter().enumerate().take(mb) {
                     // A ring at -|z|: its odd bands change sign.
                     let even = [*sm];
@@ -157,6 +175,7 @@ fn ring_sums<T: Real>(
     s: f64,
     m0: usize,
     mb: usize,
+    bad: &mut bool,
 ) -> [[f64; 2]; ORDERS] {
     // e^(i pi n / nodes), the turns reduced exactly in integers first.
     let turn = |n: u64| {
@@ -171,7 +190,12 @@ fn ring_sums<T: Real>(
         let mut v = [0.0f64; 2];
         for (vi, d) in v.iter_mut().zip(dirs) {
             if let Some(d) = d {
-                *vi = f(d.map(T::from_f64)).to_f64();
+                let v = f(d.map(T::from_f64));
+                if v.is_finite() {
+                    *vi = v.to_f64();
+                } else {
+                    *bad = true;
+                }
             }
         }
         // e^(i m0 p) for this point: 1 at p = 0, (-1)^m0 at p = pi, stepped after.

@@ -14,18 +14,21 @@
 //! The basis enters once per row. This is the same pixel-centre rule with the same weights
 //! as the per-pixel sum, regrouped, so both agree to rounding.
 //!
-//! Two more savings: the azimuths are symmetric, `p_{W-1-i} = -p_i`, so a row is folded
-//! into `e_i = f(i) + f(W-1-i)` (for the cosines) and `d_i = f(i) - f(W-1-i)` (for the
-//! sines) and only the left half of the columns is visited; and `cos(m p_i)`, `sin(m p_i)`
-//! come from a table of `CHUNK` column offsets rotated to each chunk of columns, then by
-//! complex multiplication from one order to the next (no trigonometry per pixel, no error
-//! growth along the row beyond one rotation per chunk). Sums run in f64 lanes of
-//! [`LANES`] columns, which the compiler maps to SIMD registers at baseline SSE2.
+//! Two more savings: the azimuths are symmetric, `p_{W-1-i} = -p_i`, and for widths
+//! divisible by 4 half a turn on, `p + pi`, is a pixel too, so a row is folded into sums
+//! and differences of four columns (two for other even widths), per parity of `m`, and only
+//! the first quarter (half) of the columns is visited; and `cos(m p_i)`, `sin(m p_i)` come
+//! from a table of `CHUNK` column offsets rotated to each chunk of columns, then by complex
+//! multiplication from one order to the next (no trigonometry per pixel, no error growth
+//! along the row beyond one rotation per chunk). Each chunk is folded onto the stack, then
+//! each order's sums are dot products over it.
 //!
-//! Stack, whatever the image size or `lmax`: two order tables of `2 CHUNK + 4` f64 (576
-//! bytes), the lane sums of one sweep (`2 MB C LANES` f64, at most 384 bytes) and the
-//! kernel's spills: under 2 KiB for the sweep's frame on x86-64 (measured), besides the
-//! caller's 2 KiB of output accumulators.
+//! Rows are taken in mirror pairs (`t` and `pi - t`, one Legendre column per order for both,
+//! `project::ring`), in tiles of [`TILE`] pairs: a tile's rows are read once per sweep of
+//! [`MB`] orders (from cache on hosts) and the azimuth tables are computed once per tile and
+//! sweep. The sums go to a `project::sink` (the output buffer itself). Stack, whatever the
+//! image size or `lmax`: the tile's rings, two order tables, one folded chunk and the sums
+//! of two rows for `MB` orders and up to four channels.
 
 use super::ring::Ring;
 use super::sink::{Block, Produce, Sink};
@@ -35,7 +38,7 @@ use crate::trig;
 /// Folded columns per chunk (and entries of the azimuth tables).
 pub(super) const CHUNK: usize = 8;
 /// Orders per sweep of the image: each sweep computes `MB` consecutive orders.
-const MB: usize = 4;
+pub(super) const MB: usize = 4;
 
 /// `(a + i b)(c + i d)`, on pairs `(cos, sin)`.
 #[inline(always)]
@@ -106,6 +109,8 @@ fn px<T: Real, const S: usize>(row: &[T], col: usize, c: usize, stride: usize, c
 /// products of the folded values with that order's `(cos, sin)` at the chunk's columns,
 /// stepped from order to order by complex multiplication. The stack holds the chunk, not
 /// the row, and the accumulators of one order at a time stay in registers.
+// Explicit order and lane indices are the point: the loops vectorize.
+#[allow(clippy::needless_range_loop)]
 #[inline(always)]
 fn row_sums<T: Real, const C: usize, const S: usize, const Q: bool>(
     row: &[T],
@@ -201,7 +206,7 @@ pub(super) struct Image<'a, T> {
 
 /// Row pairs per tile: the tile's rows are read once per sweep of orders (from cache on
 /// hosts), and the azimuth tables are computed once per tile and sweep.
-const TILE: usize = 8;
+pub(super) const TILE: usize = 8;
 
 /// Adds the projection of `image` for orders `a..b` and `C` channels from `c0` (stride `S`,
 /// or the image's channel count when `S == 0`) to `sink`, in the canonical order.

@@ -538,13 +538,11 @@ mod tests {
             };
             let mut out = vec![f32::NAN; n];
             run(lmax, channels, &mut out, &mut t);
-            for q in 0..n {
-                let err = (out[q] as f64 - t.want[q]).abs();
+            for (q, (&got, &want)) in out.iter().zip(&t.want).enumerate() {
+                let err = (got as f64 - want).abs();
                 assert!(
-                    err <= 0.6 * f32::EPSILON as f64 * t.want[q].abs() + 1e-9,
-                    "q {q}: {} vs {}",
-                    out[q],
-                    t.want[q]
+                    err <= 0.6 * f32::EPSILON as f64 * want.abs() + 1e-9,
+                    "q {q}: {got} vs {want}"
                 );
             }
         }

@@ -259,7 +259,7 @@ fn newton(
         };
         let (a, b, d) = (huu + shift, huw, hww + shift);
         let det = a * d - b * b;
-        if !(det > 0.0) {
+        if det.is_nan() || det <= 0.0 {
             break;
         }
         let (mut da, mut db) = (-(d * g[0] - b * g[1]) / det, -(a * g[1] - b * g[0]) / det);
@@ -309,7 +309,7 @@ impl Best {
     /// Offers point `p` of value `v` (a worse point close by is replaced, a better one
     /// makes `p` redundant).
     fn offer(&mut self, p: [f64; 3], v: f64) {
-        if !(v < self.pts[CANDIDATES - 1].1) {
+        if v.is_nan() || v >= self.pts[CANDIDATES - 1].1 {
             return;
         }
         let mut slot = CANDIDATES - 1;

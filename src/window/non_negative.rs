@@ -245,10 +245,10 @@ fn order<T: Real>(min: &mut Minimum<'_, T>, floor: f64) -> Result<f64, Error> {
             // The secant's root, kept inside the middle of the bracket.
             let mut x = hi - g_hi * (hi - lo) / (g_hi - g_lo);
             let (a, b) = (lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo));
-            if !(x > a) {
+            if x.is_nan() || x <= a {
                 x = a;
             }
-            if !(x < b) {
+            if x >= b {
                 x = b;
             }
             if hi - lo <= 4e-7 * hi {

@@ -150,10 +150,11 @@ unsafe fn project_cubemap_impl<T: Real>(
 /// to 3 values, valid during the call) onto bands 0..lmax, into out[0 .. (lmax+1)^2), by
 /// Gauss-Legendre quadrature in z (nodes points) times a uniform rule in phi (2 nodes
 /// points), accumulated in double: exact for functions band-limited to degree
-/// 2 nodes - 1 - lmax. f is called 2 nodes^2 times per pass of 256 outputs. Errors:
-/// SPHARM_ERR_NULL_POINTER (NULL f; ctx may be NULL), SPHARM_ERR_DOMAIN (nodes 0 or above
-/// 2^24), SPHARM_ERR_CALLBACK when f returns NaN or Inf (out untouched when this happens on
-/// the first pass, which covers every output for lmax <= 15),
+/// 2 nodes - 1 - lmax. By rings: O(nodes^2 lmax + nodes lmax^2); f is called 2 nodes^2
+/// times to check every value first, then 2 nodes^2 times per sweep of 32 orders (about 7 ms
+/// at lmax 64 with 130 nodes). Errors: SPHARM_ERR_NULL_POINTER (NULL f; ctx may be NULL),
+/// SPHARM_ERR_DOMAIN (nodes 0 or above 2^24), SPHARM_ERR_CALLBACK when f returns NaN or Inf
+/// (out untouched, unless f changes its answer between calls at the same point),
 /// SPHARM_ERR_BUFFER_TOO_SMALL.
 ///
 /// # Safety
@@ -193,7 +194,8 @@ pub unsafe extern "C" fn spharm_project_fn_f32(
 /// k < (lmax+1)^2, dirs as x,y,z triples (normalized inside), accumulated in double. For a
 /// Monte-Carlo estimate with uniform directions use weights[i] = 4 pi / count. Every sample
 /// is checked first: a zero or non-finite direction, value or weight is an error and
-/// nothing is written.
+/// nothing is written. Cost: one basis evaluation per sample, O(count lmax^2), summed in out
+/// itself (about 10 ms for 65536 samples at lmax 8, 1.3 s at lmax 64).
 ///
 /// # Safety
 /// dirs must point to 3*count readable doubles, values and weights to count each; out to
@@ -237,7 +239,9 @@ pub unsafe extern "C" fn spharm_project_samples_f32(
 /// interleaved (pixels[(j * width + i) * channels + c]); row 0 is at theta = 0 (+z); pixel
 /// (i, j) covers phi in [-pi + 2 pi i/W, -pi + 2 pi (i+1)/W] and theta in
 /// [pi j/H, pi (j+1)/H], sampled at its centre and weighted by its exact solid angle.
-/// Sums are accumulated in double. Errors: SPHARM_ERR_BAD_IMAGE for a zero width, height or
+/// Sums are accumulated in double. By rows: O(W H channels lmax + H channels lmax^2) (about
+/// 9 ms for 1024 x 512 x 3 at lmax 8, 55 to 75 ms at lmax 64). Errors: SPHARM_ERR_BAD_IMAGE
+/// for a zero width, height or
 /// channels (or a pixel count that overflows size_t), SPHARM_ERR_BAD_LENGTH when the pixel
 /// buffer's size in bytes would exceed PTRDIFF_MAX, SPHARM_ERR_NON_FINITE for a NaN/Inf
 /// pixel, SPHARM_ERR_BUFFER_TOO_SMALL when out_len < channels * (lmax+1)^2; out untouched
@@ -285,7 +289,8 @@ pub unsafe extern "C" fn spharm_project_equirect_f32(
 /// interleaved: faces[((face * size + j) * size + i) * channels + c]. Texel directions are
 /// OpenGL's (u = 2s - 1, v = 2t - 1): +X (1, -v, -u), -X (-1, -v, u), +Y (u, 1, v),
 /// -Y (u, -1, -v), +Z (u, -v, 1), -Z (-u, -v, -1); each texel is weighted by its exact solid
-/// angle. out[c * (lmax+1)^2 + k], accumulated in double. Errors as
+/// angle. out[c * (lmax+1)^2 + k], accumulated in double. Cost: one basis evaluation per
+/// texel, O(size^2 channels lmax^2) (about 0.16 s for 6 x 256^2 x 3 at lmax 8). Errors as
 /// spharm_project_equirect_f64.
 ///
 /// # Safety
