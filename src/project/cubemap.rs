@@ -1,7 +1,10 @@
 //! Cube maps: six square faces, each texel weighted by its exact solid angle (the
 //! closed form of the projected area of a texel on the unit cube), sums in f64.
 
-use super::texels::{TexelSource, accumulate_texels};
+use super::sink::{self, Block, Produce, Sink};
+#[cfg(test)]
+use super::texels::TexelSource;
+use super::texels::basis_pairs;
 use crate::error::{Error, prefix, prefix_mut};
 use crate::index::checked_count;
 use crate::real::Real;
@@ -9,6 +12,7 @@ use crate::real::Real;
 /// The OpenGL cube-map faces in storage order, as `(major axis, s axis, t axis)` signs:
 /// the direction of face coordinates `(u, v)` in `[-1, 1]^2` is
 /// `major + u * s_axis + v * t_axis` (OpenGL 4.6 table 8.19, `u = 2s - 1`, `v = 2t - 1`).
+#[cfg(test)]
 const CUBE_FACES: [[[f64; 3]; 3]; 6] = [
     [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, -1.0, 0.0]], // +X: (1, -v, -u)
     [[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]], // -X: (-1, -v, u)
@@ -72,22 +76,242 @@ pub fn cubemap<T: Real>(
     if !faces.iter().all(|p| p.is_finite()) {
         return Err(Error::NonFinite);
     }
-    let source = CubeTexels {
-        faces,
-        size,
+    sink::run(
+        lmax,
         channels,
-    };
-    accumulate_texels(lmax, channels, out, &source);
+        out,
+        &mut Orbits {
+            faces,
+            size,
+            channels,
+        },
+    );
     Ok(())
 }
 
-/// The texels of a cube map (see [`cubemap`] for the layout).
-struct CubeTexels<'a, T> {
+/// The sixteen symmetries of a cube that keep the z axis (up to sign): `(x, y, z) ->
+/// (sx X, sy Y, sz z)` with `(X, Y) = (x, y)` or `(y, x)`. Each maps the texel centres of a
+/// cube map onto texel centres, and texel solid angles onto equal ones.
+#[derive(Clone, Copy)]
+struct Symmetry {
+    swap: bool,
+    sx: i64,
+    sy: i64,
+    sz: i64,
+}
+
+impl Symmetry {
+    fn all() -> [Symmetry; 16] {
+        core::array::from_fn(|i| Symmetry {
+            swap: i & 1 == 1,
+            sx: if i & 2 == 0 { 1 } else { -1 },
+            sy: if i & 4 == 0 { 1 } else { -1 },
+            sz: if i & 8 == 0 { 1 } else { -1 },
+        })
+    }
+
+    fn apply(self, d: [i64; 3]) -> [i64; 3] {
+        let (x, y) = if self.swap {
+            (d[1], d[0])
+        } else {
+            (d[0], d[1])
+        };
+        [self.sx * x, self.sy * y, self.sz * d[2]]
+    }
+
+    /// The azimuth of the image, `p' = sigma p + beta`: `(sigma, beta / (pi/2) mod 4)`.
+    fn azimuth(self) -> (i64, i64) {
+        let (mut sigma, mut beta): (i64, i64) = if self.swap { (-1, 1) } else { (1, 0) };
+        if self.sx < 0 {
+            // x -> -x: p -> pi - p.
+            (sigma, beta) = (-sigma, 2 - beta);
+        }
+        if self.sy < 0 {
+            // y -> -y: p -> -p.
+            (sigma, beta) = (-sigma, -beta);
+        }
+        (sigma, beta.rem_euclid(4))
+    }
+}
+
+/// The texel with integer centre `d` (`S` times the point on the cube: one coordinate is
+/// `+-S`, the others `2 i + 1 - S`): `(face, i, j)`.
+fn texel_of(d: [i64; 3], s: i64) -> Option<(usize, usize, usize)> {
+    let [x, y, z] = d;
+    let (face, u, v) = if x == s {
+        (0, -z, -y)
+    } else if x == -s {
+        (1, z, -y)
+    } else if y == s {
+        (2, x, z)
+    } else if y == -s {
+        (3, x, -z)
+    } else if z == s {
+        (4, x, -y)
+    } else if z == -s {
+        (5, -x, -y)
+    } else {
+        return None;
+    };
+    let idx = |w: i64| usize::try_from((w + s - 1) / 2).ok();
+    Some((face, idx(u)?, idx(v)?))
+}
+
+/// The texels of a cube map by orbits of [`Symmetry`]: one basis evaluation per orbit of
+/// (up to) sixteen texels, at a representative texel (a fundamental domain: on +Z the
+/// texels with `u >= v >= 0`, on +X those with `u, v >= 0`).
+///
+/// For `m >= 0` the image of `(Y_{l,m}, Y_{l,-m})` under a symmetry is
+/// `sz^(l+m) R (Y_{l,m}, Y_{l,-m})` with `R` the rotation or reflection of `(cos m p,
+/// sin m p)` by the azimuth map `p -> sigma p + beta` (`beta` a multiple of `pi/2`, so
+/// `R` has entries 0 and +-1 set by `m mod 4`). The sixteen texel values of an orbit are
+/// therefore folded once into a 2 x 2 matrix per parity of `l + m` and `m mod 4` and
+/// channel, and each band of the representative's basis adds `M (Y_{l,m}, Y_{l,-m})`.
+struct Orbits<'a, T> {
     faces: &'a [T],
     size: usize,
     channels: usize,
 }
 
+/// Channels folded at a time (the folded matrices stay on the stack).
+const CHANNELS: usize = 4;
+
+impl<T: Real> Orbits<'_, T> {
+    /// Calls `visit(d, [texel index of each symmetry's image])` for every orbit.
+    fn for_each_orbit(&self, mut visit: impl FnMut([i64; 3], [usize; 16])) {
+        let s = self.size as i64;
+        let syms = Symmetry::all();
+        let mut orbit = |d: [i64; 3]| {
+            let mut at = [0usize; 16];
+            for (a, g) in at.iter_mut().zip(syms) {
+                if let Some((f, i, j)) = texel_of(g.apply(d), s) {
+                    *a = (f * self.size + j) * self.size + i;
+                }
+            }
+            visit(d, at);
+        };
+        // Odd offsets 2 i + 1 - S from the centre, non-negative.
+        let first = s.rem_euclid(2) ^ 1;
+        let mut u = first;
+        while u < s {
+            let mut v = first;
+            while v <= u {
+                orbit([u, -v, s]); // +Z: (u, -v, 1), u >= v >= 0
+                v += 2;
+            }
+            let mut v = first;
+            while v < s {
+                orbit([s, -v, -u]); // +X: (1, -v, -u), u, v >= 0
+                v += 2;
+            }
+            u += 2;
+        }
+    }
+}
+
+impl<T: Real> Produce<T> for Orbits<'_, T> {
+    fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
+        let n = (lmax + 1) * (lmax + 1);
+        let (size, channels) = (self.size, self.channels);
+        let syms = Symmetry::all();
+        let h = 2.0 / size as f64;
+        let sf = size as f64;
+        self.for_each_orbit(|d, at| {
+            // Distinct texels of the orbit: the group sum counts each |stabilizer| times.
+            let mut distinct = 0;
+            for (k, a) in at.iter().enumerate() {
+                if !at[..k].contains(a) {
+                    distinct += 1;
+                }
+            }
+            let unit = {
+                let v = d.map(|c| c as f64);
+                let r = libm::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+                v.map(|c| c / r)
+            };
+            // The representative's face coordinates (u, v) give its solid angle.
+            let (u, v) = if d[2] == size as i64 {
+                (d[0], -d[1])
+            } else {
+                (-d[2], -d[1])
+            };
+            let (u0, v0) = ((u as f64 - 1.0) / sf, (v as f64 - 1.0) / sf);
+            let weight = texel_solid_angle(u0, u0 + h, v0, v0 + h) * distinct as f64 / 16.0;
+            let mut c0 = block.c0;
+            while c0 < block.c1 {
+                let cn = CHANNELS.min(block.c1 - c0);
+                // fold[c][parity][m mod 4] = 2 x 2 matrix, row-major: first the even and
+                // odd parts under z -> -z (the symmetries i and i + 8), then each of the
+                // eight azimuth maps adds its +-1 entries (one of cos, sin of m beta is 0).
+                let mut fold = [[[[0.0f64; 4]; 4]; 2]; CHANNELS];
+                for (i, g) in syms.iter().enumerate().take(8) {
+                    let (sigma, beta) = g.azimuth();
+                    let sg = sigma as f64;
+                    let (Some(&a), Some(&b)) = (at.get(i), at.get(i + 8)) else {
+                        continue;
+                    };
+                    for (c, fc) in fold.iter_mut().enumerate().take(cn) {
+                        let value = |t: usize| {
+                            self.faces
+                                .get(t * channels + c0 + c)
+                                .map_or(0.0, |v| v.to_f64())
+                        };
+                        let (va, vb) = (value(a), value(b));
+                        for (p, pv) in [va + vb, va - vb].into_iter().enumerate() {
+                            for (r, m) in fc[p].iter_mut().enumerate() {
+                                match (r as i64 * beta).rem_euclid(4) {
+                                    0 => {
+                                        m[0] += pv;
+                                        m[3] += sg * pv;
+                                    }
+                                    1 => {
+                                        m[1] -= sg * pv;
+                                        m[2] += pv;
+                                    }
+                                    2 => {
+                                        m[0] -= pv;
+                                        m[3] -= sg * pv;
+                                    }
+                                    _ => {
+                                        m[1] += sg * pv;
+                                        m[2] -= pv;
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+                sink.begin();
+                basis_pairs(lmax, (block.a, block.b), unit, |l, m, yc, ys| {
+                    let (p, r) = ((l + m) % 2, m % 4);
+                    let k = l * l + l;
+                    for (c, fc) in fold.iter().enumerate().take(cn) {
+                        let f = &fc[p][r];
+                        sink.add((c0 + c) * n + k + m, weight * (f[0] * yc + f[1] * ys));
+                    }
+                    if m > 0 {
+                        for (c, fc) in fold.iter().enumerate().take(cn) {
+                            let f = &fc[p][r];
+                            sink.add((c0 + c) * n + k - m, weight * (f[2] * yc + f[3] * ys));
+                        }
+                    }
+                });
+                c0 += cn;
+            }
+        });
+    }
+}
+
+/// The texels of a cube map one by one (see [`cubemap`] for the layout): the per-texel form
+/// of the projection, which the orbit form must reproduce (tests).
+#[cfg(test)]
+pub(super) struct CubeTexels<'a, T> {
+    pub(super) faces: &'a [T],
+    pub(super) size: usize,
+    pub(super) channels: usize,
+}
+
+#[cfg(test)]
 impl<T: Real> TexelSource<T> for CubeTexels<'_, T> {
     fn for_each_texel(&self, sink: &mut impl FnMut([f64; 3], f64, &[T])) {
         let (size, channels) = (self.size, self.channels);

@@ -128,4 +128,73 @@ mod tests {
         extern crate std;
         std::println!("worst row/per-pixel difference: {worst:e} of the scale");
     }
+
+    /// The orbit form of the cube map projection (one basis evaluation per orbit of the
+    /// sixteen symmetries about z) against the per-texel form, f64 and f32, even and odd
+    /// sizes, 1 to 5 channels, several f32 passes.
+    #[test]
+    fn cubemap_orbits_equal_per_texel_form() {
+        use super::cubemap::CubeTexels;
+        let mut worst = 0.0f64;
+        for (lmax, size, ch) in [
+            (0, 1, 1),
+            (2, 1, 3),
+            (2, 2, 1),
+            (3, 3, 2),
+            (4, 4, 3),
+            (8, 5, 1),
+            (9, 6, 4),
+            (12, 7, 5),
+            (16, 8, 3),
+        ] {
+            let n = (lmax + 1) * (lmax + 1);
+            let px = pixels(6 * size * size * ch, (lmax * 100 + size) as u64);
+            let px = &px[..6 * size * size * ch];
+            let mut fast = [0.0f64; 17 * 17 * 5];
+            let mut slow = [0.0f64; 17 * 17 * 5];
+            let (fast, slow) = (&mut fast[..n * ch], &mut slow[..n * ch]);
+            cubemap(lmax, size, px, ch, fast).unwrap();
+            let source = CubeTexels {
+                faces: px,
+                size,
+                channels: ch,
+            };
+            accumulate_texels(lmax, ch, slow, &source);
+            let scale = 4.0 * core::f64::consts::PI / (6 * size * size) as f64
+                * px.iter().map(|v| v.abs()).sum::<f64>()
+                * libm::sqrt((2 * lmax + 1) as f64 / (4.0 * core::f64::consts::PI));
+            for (q, (a, b)) in fast.iter().zip(slow.iter()).enumerate() {
+                let rel = (a - b).abs() / scale;
+                worst = worst.max(rel);
+                assert!(
+                    rel < 1e-14,
+                    "lmax {lmax} size {size} ch {ch} q {q}: {a:e} vs {b:e}"
+                );
+            }
+            let mut px32 = [0.0f32; 4096];
+            for (p, &v) in px32.iter_mut().zip(px) {
+                *p = v as f32;
+            }
+            let px32 = &px32[..px.len()];
+            let mut fast32 = [0.0f32; 17 * 17 * 5];
+            let mut slow32 = [0.0f32; 17 * 17 * 5];
+            let (fast32, slow32) = (&mut fast32[..n * ch], &mut slow32[..n * ch]);
+            cubemap(lmax, size, px32, ch, fast32).unwrap();
+            let source = CubeTexels {
+                faces: px32,
+                size,
+                channels: ch,
+            };
+            accumulate_texels(lmax, ch, slow32, &source);
+            for (q, (a, b)) in fast32.iter().zip(slow32.iter()).enumerate() {
+                let rel = (a - b).abs() as f64 / scale;
+                assert!(
+                    rel < 1e-7,
+                    "f32 lmax {lmax} size {size} ch {ch} q {q}: {a:e} vs {b:e}"
+                );
+            }
+        }
+        extern crate std;
+        std::println!("worst orbit/per-texel difference: {worst:e} of the scale");
+    }
 }

@@ -72,7 +72,7 @@ impl<T: Real> Produce<T> for Samples<'_, T> {
             sink.begin();
             // The same product as the streaming accumulator: (w v) y.
             let wv = w.to_f64() * v.to_f64();
-            basis_orders(lmax, (block.a, block.b), u, |k, y| sink.add(k, wv * y));
+            basis_orders(lmax, (block.a, block.b), u, |_, k, y| sink.add(k, wv * y));
         }
     }
 }

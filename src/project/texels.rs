@@ -1,7 +1,8 @@
-//! The per-direction projection shared by the cube map and the weighted samples: each
-//! item's weighted basis values added to the outputs of a pass (see `sink`), the basis
-//! evaluated once per item and pass for the pass's orders only.
+//! The basis of one direction for a range of orders, in the order the sinks of `sink` take
+//! it (the weighted samples and the cube map's orbits), and, for the tests, the per-item
+//! projection the image projections must reproduce.
 
+#[cfg(test)]
 use super::sink::{self, Block, Produce, Sink};
 use crate::basis::recurrence::real_basis_with;
 use crate::legendre::recurrence::{Ext, coefficients, column, prescale_exponent};
@@ -15,12 +16,37 @@ pub(super) fn nonzero(n: usize) -> usize {
     n.max(1)
 }
 
+/// Calls `emit(l, m, Y_{l,m}(dir), Y_{l,-m}(dir))` (`0` for the second when `m == 0`) for
+/// orders `a <= m < b` of bands `0..=lmax` in the canonical order of `sink`; `dir` unit.
+/// Each `Y_{l,-m}` follows its `Y_{l,m}` in [`basis_orders`], whose values these are.
+#[inline(always)]
+pub(super) fn basis_pairs(
+    lmax: usize,
+    orders: (usize, usize),
+    dir: [f64; 3],
+    mut emit: impl FnMut(usize, usize, f64, f64),
+) {
+    // basis_orders emits (l, +m) then (l, -m) for m > 0, and (l, 0) alone.
+    let mut held = 0.0;
+    basis_orders(lmax, orders, dir, |l, k, y| {
+        let base = l * l + l;
+        if k == base {
+            emit(l, 0, y, 0.0);
+        } else if k > base {
+            held = y;
+        } else {
+            emit(l, base - k, held, y);
+        }
+    });
+}
+
+#[cfg(test)]
 /// Items with a unit direction, a weight and `channels` values each.
 pub(super) trait TexelSource<T> {
     fn for_each_texel(&self, sink: &mut impl FnMut([f64; 3], f64, &[T]));
 }
 
-/// Calls `emit(k, Y_k(dir))` for the ACN indices `k` of orders `a <= |m| < b` of bands
+/// Calls `emit(l, k, Y_k(dir))` for the ACN indices `k` (band `l`) of orders `a <= |m| < b` of bands
 /// `0..=lmax`, in the canonical order of `sink` (`m`, then `l`, then `+m` before `-m`);
 /// `dir` must be unit. The whole range is `basis::recurrence`'s `real_basis_with`, value for
 /// value; a partial range runs the same sectoral recurrence up to `a` without columns.
@@ -29,11 +55,11 @@ pub(super) fn basis_orders(
     lmax: usize,
     (a, b): (usize, usize),
     dir: [f64; 3],
-    mut emit: impl FnMut(usize, f64),
+    mut emit: impl FnMut(usize, usize, f64),
 ) {
     if a == 0 && b > lmax {
         // The order real_basis_with emits in: the m = 0 column, then (l, +m), (l, -m).
-        real_basis_with(lmax, dir, |_, k, y| emit(k, y));
+        real_basis_with(lmax, dir, |l, k, y| emit(l, k, y));
         return;
     }
     let [x, y, z] = dir;
@@ -43,7 +69,9 @@ pub(super) fn basis_orders(
             mant: [f64::Y00],
             exp: 0,
         };
-        column(lmax, 0, z, u, zonal, |l, v| emit(l * l + l, v.plain()[0]));
+        column(lmax, 0, z, u, zonal, |l, v| {
+            emit(l, l * l + l, v.plain()[0])
+        });
     }
     let k = prescale_exponent(x.abs().max(y.abs()));
     let (px, py) = if k == 0 {
@@ -64,25 +92,27 @@ pub(super) fn basis_orders(
         if m >= a {
             column(lmax, m, z, u, sectoral, |l, v| {
                 let [c, s] = v.plain();
-                emit(l * l + l + m, c);
-                emit(l * l + l - m, s);
+                emit(l, l * l + l + m, c);
+                emit(l, l * l + l - m, s);
             });
         }
     }
 }
 
+#[cfg(test)]
 /// The items of a [`TexelSource`] as a producer of the outputs of `channels` channels.
 struct Texels<'a, S> {
     source: &'a S,
 }
 
+#[cfg(test)]
 impl<T: Real, Src: TexelSource<T>> Produce<T> for Texels<'_, Src> {
     fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
         let n = (lmax + 1) * (lmax + 1);
         self.source.for_each_texel(&mut |dir, weight, px: &[T]| {
             sink.begin();
             let px = px.get(block.c0..block.c1).unwrap_or(&[]);
-            basis_orders(lmax, (block.a, block.b), dir, |k, y| {
+            basis_orders(lmax, (block.a, block.b), dir, |_, k, y| {
                 let wy = weight * y;
                 for (c, p) in px.iter().enumerate() {
                     sink.add((block.c0 + c) * n + k, wy * p.to_f64());
@@ -92,6 +122,7 @@ impl<T: Real, Src: TexelSource<T>> Produce<T> for Texels<'_, Src> {
     }
 }
 
+#[cfg(test)]
 /// Sets `out[c (lmax+1)^2 + k] = sum over items of weight * value_c * Y_k(dir)` for the
 /// `channels` channels of every item (`out` holds `channels (lmax+1)^2` values), summed
 /// as `sink` does for `T`.
