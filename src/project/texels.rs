@@ -59,7 +59,7 @@ pub(super) fn basis_orders(
 ) {
     if a == 0 && b > lmax {
         // The order real_basis_with emits in: the m = 0 column, then (l, +m), (l, -m).
-        real_basis_with(lmax, dir, |l, k, y| emit(l, k, y));
+        real_basis_with(lmax, dir, &mut emit);
         return;
     }
     let [x, y, z] = dir;
