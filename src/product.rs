@@ -501,6 +501,58 @@ fn matrix_by_rows<T: Real>(lmax: usize, lmax_b: usize, b: &[T], out: &mut [T]) {
     }
 }
 
+/// The node values of [`matrix_by_nodes`] into its vectors: the rule's weights (halved for
+/// the middle node of an odd rule, which stands for both `+-z`), the Fourier coefficients of
+/// `g` and the Legendre values at every non-negative node. Not inlined: its scratch is not
+/// live during the sums.
+#[inline(never)]
+fn matrix_nodes<T: Real>(
+    lmax: usize,
+    lmax_b: usize,
+    b: &[T],
+    out: &mut [T],
+    lower: &Lower,
+    (nodes, fourier): (usize, usize),
+    weights: &mut [f64; NODES_MAX],
+) {
+    let tri = |l: usize, m: usize| l * (l + 1) / 2 + m;
+    let (mut gp, mut gm) = (
+        [[T::ZERO; 2]; LMAX_LIMIT + 1],
+        [[T::ZERO; 2]; LMAX_LIMIT + 1],
+    );
+    for (i, slot) in weights.iter_mut().enumerate().take(lower.q) {
+        let Some((x, w)) = crate::quadrature::gauss_legendre(nodes, i) else {
+            continue;
+        };
+        *slot = if 2 * i + 1 == nodes { 0.5 * w } else { w };
+        let s = libm::sqrt((1.0 - x) * (1.0 + x));
+        let (xt, st) = (T::from_f64(x), T::from_f64(s));
+        synthesize(lmax_b, slice_coeffs(b), xt, st, &mut gp, &mut gm);
+        for m in 0..=lmax_b {
+            let (Some(p), Some(mm)) = (gp.get(m).copied(), gm.get(m).copied()) else {
+                continue;
+            };
+            for (c, v) in [p[0], mm[0], p[1], mm[1]].into_iter().enumerate() {
+                if let Some(o) = lower
+                    .at(fourier + 4 * m + c)
+                    .and_then(|a| out.get_mut(a + i))
+                {
+                    *o = v;
+                }
+            }
+        }
+        let mut sec = Sectoral::new(st);
+        for m in 0..=lmax {
+            let seed = sec.next(m);
+            column(m, lmax, xt, seed, |l, v| {
+                if let Some(o) = lower.at(tri(l, m)).and_then(|a| out.get_mut(a + i)) {
+                    *o = v;
+                }
+            });
+        }
+    }
+}
+
 /// Where [`matrix_by_nodes`] keeps its vectors of `q` node values: vector `v` is
 /// `out[row * n + col ..][..q]` in the strictly lower triangle of the matrix, filled from the
 /// last row up (row `r` holds `r / q` of them), which the upper triangle never touches and
@@ -564,55 +616,8 @@ fn matrix_by_nodes<T: Real>(lmax: usize, lmax_b: usize, b: &[T], out: &mut [T]) 
         return false;
     }
     let tri = |l: usize, m: usize| l * (l + 1) / 2 + m;
-    // Node values.
     let mut weights = [0.0f64; NODES_MAX];
-    let (mut gp, mut gm) = ([[T::ZERO; 2]; SCRATCH], [[T::ZERO; 2]; SCRATCH]);
-    for i in 0..q {
-        let Some((x, w)) = crate::quadrature::gauss_legendre(nodes, i) else {
-            continue;
-        };
-        // The middle node of an odd rule counts once: half its weight at "each" of +-x.
-        let w = if 2 * i + 1 == nodes { 0.5 * w } else { w };
-        if let Some(slot) = weights.get_mut(i) {
-            *slot = w;
-        }
-        let s = libm::sqrt((1.0 - x) * (1.0 + x));
-        let (xt, st) = (T::from_f64(x), T::from_f64(s));
-        synthesize(lmax_b, slice_coeffs(b), xt, st, &mut gp, &mut gm);
-        for m in 0..=lmax_b {
-            let (p, mm) = (gp.get(m).copied(), gm.get(m).copied());
-            let (Some(p), Some(mm)) = (p, mm) else {
-                continue;
-            };
-            for (c, v) in [p[0], mm[0], p[1], mm[1]].into_iter().enumerate() {
-                if let Some(o) = lower
-                    .at(fourier + 4 * m + c)
-                    .and_then(|a| out.get_mut(a + i))
-                {
-                    *o = v;
-                }
-            }
-        }
-        let mut sec = Sectoral::new(st);
-        for m in 0..=lmax {
-            let seed = sec.next(m);
-            column(m, lmax, xt, seed, |l, v| {
-                if let Some(o) = lower.at(tri(l, m)).and_then(|a| out.get_mut(a + i)) {
-                    *o = v;
-                }
-            });
-        }
-    }
-    // A vector of node values, as f64 (zeros past the matrix, never the case once it fits).
-    let vector = |out: &[T], v: usize| -> [f64; NODES_MAX] {
-        let mut r = [0.0f64; NODES_MAX];
-        if let Some(src) = lower.at(v).and_then(|a| out.get(a..a + q)) {
-            for (d, x) in r.iter_mut().zip(src) {
-                *d = x.to_f64();
-            }
-        }
-        r
-    };
+    matrix_nodes(lmax, lmax_b, b, out, &lower, (nodes, fourier), &mut weights);
     let half_pi = core::f64::consts::FRAC_PI_2;
     // For each pair of signed orders (m1, m2): the node factors w (I(z) +- I(-z)), then the
     // entries of those orders.
@@ -621,43 +626,35 @@ fn matrix_by_nodes<T: Real>(lmax: usize, lmax_b: usize, b: &[T], out: &mut [T]) 
             let (u, v) = (m1.unsigned_abs(), m2.unsigned_abs());
             let (sum, dif) = (u + v, u.abs_diff(v));
             let sgn = if u >= v { 1.0 } else { -1.0 };
-            // C'_m (0 past lmax_b; C'_0 = 2 C_0 as synthesized) and S_m at +z (t = 0) and -z.
-            let c_of = |m: usize, t: usize| {
-                if m > lmax_b {
-                    [0.0; NODES_MAX]
-                } else {
-                    vector(out, fourier + 4 * m + t)
-                }
+            // I / (pi / 2) from the product formulas of cos and sin (t_0 = 1 = cos 0 p):
+            // terms (vector kind, order, sign) of C'_m (C'_0 = 2 C_0 as synthesized) and
+            // S_m; kind 0 is C, 2 is S (+1 for the values at -z).
+            let terms = match (m1 >= 0, m2 >= 0) {
+                (true, true) => [(0, dif, 1.0), (0, sum, 1.0)],
+                (false, false) => [(0, dif, 1.0), (0, sum, -1.0)],
+                // cos(u p) sin(v p) = (sin(sum p) - sign(u - v) sin(dif p)) / 2.
+                (true, false) => [(2, sum, 1.0), (2, dif, -sgn)],
+                (false, true) => [(2, sum, 1.0), (2, dif, sgn)],
             };
-            let s_of = |m: usize, t: usize| {
-                if m > lmax_b || m == 0 {
-                    [0.0; NODES_MAX]
-                } else {
-                    vector(out, fourier + 4 * m + 2 + t)
-                }
-            };
-            // I / (pi / 2) from the product formulas of cos and sin (t_0 = 1 = cos 0 p).
-            let factor = |t: usize| -> [f64; NODES_MAX] {
-                let (x, y, sg) = match (m1 >= 0, m2 >= 0) {
-                    (true, true) => (c_of(dif, t), c_of(sum, t), 1.0),
-                    (false, false) => (c_of(dif, t), c_of(sum, t), -1.0),
-                    // cos(u p) sin(v p) = (sin(sum p) - sign(u - v) sin(dif p)) / 2.
-                    (true, false) => (s_of(sum, t), s_of(dif, t), -sgn),
-                    (false, true) => (s_of(sum, t), s_of(dif, t), sgn),
-                };
-                let mut r = [0.0; NODES_MAX];
-                for ((d, a), b) in r.iter_mut().zip(x).zip(y) {
-                    *d = a + sg * b;
-                }
-                r
-            };
-            let (plus, minus) = (factor(0), factor(1));
             let mut even = [0.0f64; NODES_MAX];
             let mut odd = [0.0f64; NODES_MAX];
-            for i in 0..q.min(NODES_MAX) {
-                let w = weights[i] * half_pi;
-                even[i] = w * (plus[i] + minus[i]);
-                odd[i] = w * (plus[i] - minus[i]);
+            for (kind, m, sign) in terms {
+                if m > lmax_b || (kind == 2 && m == 0) {
+                    continue;
+                }
+                for t in 0..2 {
+                    let v = fourier + 4 * m + kind + t;
+                    let Some(src) = lower.at(v).and_then(|a| out.get(a..a + q)) else {
+                        continue;
+                    };
+                    // +z adds to both parities, -z with the parity's sign.
+                    let so = if t == 0 { sign } else { -sign };
+                    for (i, x) in src.iter().enumerate().take(NODES_MAX) {
+                        let wx = weights[i] * half_pi * x.to_f64();
+                        even[i] += sign * wx;
+                        odd[i] += so * wx;
+                    }
+                }
             }
             // Where the vectors P_l2^v start.
             let mut starts = [usize::MAX; LMAX_LIMIT + 1];
@@ -666,12 +663,13 @@ fn matrix_by_nodes<T: Real>(lmax: usize, lmax_b: usize, b: &[T], out: &mut [T]) 
             }
             for l1 in u..=lmax {
                 let k = ((l1 * l1 + l1) as isize + m1) as usize;
-                let p1 = vector(out, tri(l1, u));
                 let mut pe = [0.0f64; NODES_MAX];
                 let mut po = [0.0f64; NODES_MAX];
-                for i in 0..NODES_MAX {
-                    pe[i] = p1[i] * even[i];
-                    po[i] = p1[i] * odd[i];
+                if let Some(p1) = lower.at(tri(l1, u)).and_then(|a| out.get(a..a + q)) {
+                    for (i, x) in p1.iter().enumerate().take(NODES_MAX) {
+                        pe[i] = x.to_f64() * even[i];
+                        po[i] = x.to_f64() * odd[i];
+                    }
                 }
                 for l2 in v..=lmax {
                     let j = ((l2 * l2 + l2) as isize + m2) as usize;

@@ -7,9 +7,12 @@
 //! holds, in f64, the sample count `N`, the total weight `W = sum_i w_i` and, for channel
 //! `c` and ACN index `k` of bands `0..=lmax`,
 //! `S_{c,k} = sum_i w_i v_{i,c} Y_k(d_i / |d_i|)`: exactly the sums of
-//! [`project_samples`](crate::project::samples), formed with the same operations in the
-//! same order, so [`Normalization::Sum`] reproduces it bit for bit (`tests/accumulate.rs`
-//! checks l <= 20, one pass of `project_samples` and two). The other normalizations are the
+//! [`project_samples`](crate::project::samples) for f64 samples, formed with the same
+//! operations in the same order, so [`Normalization::Sum`] reproduces it bit for bit
+//! (`tests/accumulate.rs` checks l <= 20). For f32 output `project_samples` sums the same
+//! terms to about 48 bits (pairs of f32, a few samples' terms added in f64 first) and
+//! rounds once, as this state is rounded once: the same f32 values in the tests, at most an
+//! ulp apart in general. The other normalizations are the
 //! usual Monte-Carlo estimators of `integral f Y_k`:
 //!
 //! | [`Normalization`] | result | for samples with |

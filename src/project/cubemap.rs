@@ -40,8 +40,10 @@ fn texel_solid_angle(u0: f64, u1: f64, v0: f64, v1: f64) -> f64 {
 /// -Y `(u, -1, -v)`, +Z `(u, -v, 1)`, -Z `(-u, -v, -1)`, normalized. Each texel is weighted by
 /// its exact solid angle (they sum to `4 pi`); sums accumulate in f64 in `out` itself (f32
 /// outputs as pairs of f32, in a few passes; `project::sink`). Cost: one basis evaluation
-/// per texel and pass, `O(size^2 channels lmax^2)` (measured on a shared x86-64 machine under
-/// load, 6 x 256^2 x 3: 0.16 s in f64 and 0.5 s in f32 at `lmax = 8`, 14 s at `lmax = 64`).
+/// per orbit of up to sixteen texels under the cube's symmetries about z (`Orbits`) and
+/// pass, `O(size^2 channels lmax^2 / 16)` (measured on a shared x86-64 machine under load,
+/// 6 x 256^2 x 3: 35 ms in f64 and 0.1 s in f32 at `lmax = 8`; 1.1 s and 2.2 s at
+/// `lmax = 64`).
 ///
 /// # Errors
 /// As [`equirect`](super::equirect()): [`Error::BadImage`] for a zero size or channel count;

@@ -1,7 +1,7 @@
 //! Projection of weighted samples: `f_k = sum_i w_i f(w_i) Y_k(w_i)`, summed in f64.
 
 use super::sink::{self, Block, Produce, Sink};
-use super::texels::basis_orders;
+use super::texels::{LANES, basis_lanes, basis_orders, lane_ready};
 use crate::basis::normalize;
 use crate::error::{Error, prefix, prefix_mut};
 use crate::index::checked_count;
@@ -11,9 +11,12 @@ use crate::real::Real;
 /// accumulated in f64. For Monte-Carlo estimates with uniform directions pass
 /// `weights[i] = 4 pi / count`; with importance sampling, `1 / (count pdf_i)`.
 ///
-/// Cost: one basis evaluation per sample, `O(lmax^2)`, summed in `out` itself (f64); f32
-/// outputs are summed as pairs of f32 (about 48 bits) in several passes over the samples,
-/// each evaluating the basis for a range of orders only (module `sink`).
+/// Cost: one basis evaluation per sample, `O(count lmax^2)`, four samples at a time sharing
+/// the recurrence's coefficients, summed in `out` itself (f64, sample by sample: the
+/// streaming accumulator's sums bit for bit); f32 outputs are summed as pairs of f32 (about
+/// 48 bits) in a few passes over the samples, each evaluating the basis for a range of
+/// orders only (module `sink`). Measured on a shared x86-64 machine under load, 65536
+/// samples: 5 ms (f64) and 10 ms (f32) at `lmax = 8`; 0.4 s and 0.8 s at `lmax = 64`.
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::BufferTooSmall`] when `values` or `weights` is
@@ -64,15 +67,61 @@ struct Samples<'a, T> {
 }
 
 impl<T: Real> Produce<T> for Samples<'_, T> {
+    /// Samples [`LANES`] at a time where [`lane_ready`] (the same values; for f64 outputs
+    /// added to each output in sample order, so the sums are those of one sample at a time,
+    /// for f32 outputs the lanes' terms summed in f64 first), one at a time elsewhere.
     fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
+        let orders = (block.a, block.b);
+        let mut group = [([0.0f64; 3], 0.0f64); LANES];
+        let mut held = 0;
+        let one = |sink: &mut S, u: [f64; 3], wv: f64| {
+            sink.begin();
+            basis_orders(lmax, orders, u, |_, k, y| sink.add(k, wv * y));
+        };
         for ((&d, &v), &w) in self.dirs.iter().zip(self.values).zip(self.weights) {
             let Ok(u) = normalize(d.map(|c| c.to_f64())) else {
                 continue;
             };
-            sink.begin();
             // The same product as the streaming accumulator: (w v) y.
             let wv = w.to_f64() * v.to_f64();
-            basis_orders(lmax, (block.a, block.b), u, |_, k, y| sink.add(k, wv * y));
+            if !lane_ready(lmax, u) {
+                for &(gu, gw) in group.iter().take(held) {
+                    one(sink, gu, gw);
+                }
+                held = 0;
+                one(sink, u, wv);
+                continue;
+            }
+            if let Some(slot) = group.get_mut(held) {
+                *slot = (u, wv);
+            }
+            held += 1;
+            if held == LANES {
+                held = 0;
+                let dirs = group.map(|(u, _)| u);
+                let wv = group.map(|(_, w)| w);
+                // One output at a time, its lanes in sample order (the output's place in
+                // the pass's sequence is the same for every lane).
+                sink.begin();
+                basis_lanes(lmax, orders, &dirs, |k, y| {
+                    if S::IN_ORDER {
+                        let at = sink.mark();
+                        for g in 0..LANES {
+                            sink.seek(at);
+                            sink.add(k, wv[g] * y[g]);
+                        }
+                    } else {
+                        let mut t = 0.0;
+                        for g in 0..LANES {
+                            t += wv[g] * y[g];
+                        }
+                        sink.add(k, t);
+                    }
+                });
+            }
+        }
+        for &(gu, gw) in group.iter().take(held) {
+            one(sink, gu, gw);
         }
     }
 }

@@ -243,6 +243,10 @@ pub(super) enum Mark {
 /// The outputs of a pass, summed as its [`Kind`] says: one type per kind, so that a
 /// producer is compiled once per kind and its inner loop holds no dispatch.
 pub(super) trait Sink {
+    /// Whether the sums are formed exactly as a plain f64 sum in item order (the direct
+    /// sums), so that a producer that wants the same bits must add item by item; the pairs
+    /// and the stack sums may take a group of items' terms added in f64 first.
+    const IN_ORDER: bool;
     /// Adds `x` to output `q`, the next output of the pass in the canonical order.
     fn add(&mut self, q: usize, x: f64);
     /// Where the next [`add`](Self::add) goes, to come back to with [`seek`](Self::seek):
@@ -325,6 +329,7 @@ pub(super) fn run<T: Real>(
 pub(super) struct Direct<'a, T>(&'a mut [T]);
 
 impl<T: Real> Sink for Direct<'_, T> {
+    const IN_ORDER: bool = true;
     #[inline(always)]
     fn add(&mut self, q: usize, x: f64) {
         if let Some(o) = self.0.get_mut(q) {
@@ -350,6 +355,7 @@ pub(super) struct Pairs<'a, T> {
 }
 
 impl<T: Real> Sink for Pairs<'_, T> {
+    const IN_ORDER: bool = false;
     #[inline(always)]
     fn add(&mut self, q: usize, x: f64) {
         let p = self.lo.take();
@@ -389,6 +395,7 @@ pub(super) struct Stack {
 }
 
 impl Sink for Stack {
+    const IN_ORDER: bool = false;
     #[inline(always)]
     fn add(&mut self, _: usize, x: f64) {
         if let Some(a) = self.acc.get_mut(self.i) {

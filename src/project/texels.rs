@@ -7,6 +7,7 @@ use super::sink::{self, Block, Produce, Sink};
 use crate::basis::recurrence::real_basis_with;
 use crate::legendre::recurrence::{Ext, coefficients, column, prescale_exponent};
 use crate::real::Real;
+use crate::real::internals::Internals;
 
 /// `n`, or 1 for 0: chunk sizes and divisors the callers have already checked to be
 /// positive, written so that the compiler sees it too (no panic path in the C ABI).
@@ -14,6 +15,80 @@ use crate::real::Real;
 #[inline(always)]
 pub(super) fn nonzero(n: usize) -> usize {
     n.max(1)
+}
+
+/// Directions taken together by [`basis_lanes`].
+pub(super) const LANES: usize = 4;
+
+/// Whether [`basis_lanes`] reproduces [`basis_orders`] at the unit direction `d` for bands
+/// `0..=lmax`: away from the poles (where the column takes its polar form) and with sectoral
+/// values that never leave the range where the recurrence renormalizes.
+#[inline(always)]
+pub(super) fn lane_ready(lmax: usize, d: [f64; 3]) -> bool {
+    let rho2 = d[0] * d[0] + d[1] * d[1];
+    // |Y_m^m| >= 0.39 rho^m; renormalization starts below 2^-256 (2 lmax log2 rho >= -500).
+    d[2].abs() <= f64::POLE_X && (lmax <= 89 || lmax as f64 * libm::log2(rho2) >= -500.0)
+}
+
+/// [`basis_orders`] at `LANES` directions at once, each [`lane_ready`]: `emit(k, y)` with
+/// `y[g]` the value at direction `g`, bit for bit the scalar recurrence's (the same
+/// operations in the same order), the coefficients computed once for all lanes.
+// Explicit lane indices: the lane loops vectorize.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+pub(super) fn basis_lanes(
+    lmax: usize,
+    (a, b): (usize, usize),
+    dirs: &[[f64; 3]; LANES],
+    mut emit: impl FnMut(usize, &[f64; LANES]),
+) {
+    let z = dirs.map(|d| d[2]);
+    if a == 0 {
+        let (mut p1, mut p2) = ([f64::Y00; LANES], [0.0; LANES]);
+        emit(0, &p1);
+        for l in 1..=lmax {
+            let [ca, cb] = coefficients::<f64>(l, 0);
+            for g in 0..LANES {
+                let ax = ca * z[g];
+                let p = ax * p1[g] - cb * p2[g];
+                p2[g] = p1[g];
+                p1[g] = p;
+            }
+            emit(l * l + l, &p1);
+        }
+    }
+    let mut sc = [core::f64::consts::SQRT_2 * f64::Y00; LANES];
+    let mut ss = [0.0; LANES];
+    for m in 1..b.min(lmax + 1) {
+        let [f, _] = coefficients::<f64>(m, m);
+        for g in 0..LANES {
+            let ([x, y, _], c, s) = (dirs[g], sc[g], ss[g]);
+            sc[g] = f * (c * x - s * y);
+            ss[g] = f * (c * y + s * x);
+        }
+        if m < a {
+            continue;
+        }
+        let (mut pc, mut ps) = (sc, ss);
+        let (mut qc, mut qs) = ([0.0; LANES], [0.0; LANES]);
+        emit(m * m + 2 * m, &pc);
+        emit(m * m, &ps);
+        for l in m + 1..=lmax {
+            let [ca, cb] = coefficients::<f64>(l, m);
+            for g in 0..LANES {
+                let ax = ca * z[g];
+                let nc = ax * pc[g] - cb * qc[g];
+                let ns = ax * ps[g] - cb * qs[g];
+                qc[g] = pc[g];
+                qs[g] = ps[g];
+                pc[g] = nc;
+                ps[g] = ns;
+            }
+            let k = l * l + l;
+            emit(k + m, &pc);
+            emit(k - m, &ps);
+        }
+    }
 }
 
 /// Calls `emit(l, m, Y_{l,m}(dir), Y_{l,-m}(dir))` (`0` for the second when `m == 0`) for

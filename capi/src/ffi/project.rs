@@ -195,7 +195,7 @@ pub unsafe extern "C" fn spharm_project_fn_f32(
 /// Monte-Carlo estimate with uniform directions use weights[i] = 4 pi / count. Every sample
 /// is checked first: a zero or non-finite direction, value or weight is an error and
 /// nothing is written. Cost: one basis evaluation per sample, O(count lmax^2), summed in out
-/// itself (about 10 ms for 65536 samples at lmax 8, 1.3 s at lmax 64).
+/// itself (about 5 ms for 65536 samples at lmax 8, 0.4 s at lmax 64; floats twice that).
 ///
 /// # Safety
 /// dirs must point to 3*count readable doubles, values and weights to count each; out to
@@ -290,8 +290,9 @@ pub unsafe extern "C" fn spharm_project_equirect_f32(
 /// OpenGL's (u = 2s - 1, v = 2t - 1): +X (1, -v, -u), -X (-1, -v, u), +Y (u, 1, v),
 /// -Y (u, -1, -v), +Z (u, -v, 1), -Z (-u, -v, -1); each texel is weighted by its exact solid
 /// angle. out[c * (lmax+1)^2 + k], accumulated in double. Cost: one basis evaluation per
-/// texel, O(size^2 channels lmax^2) (about 0.16 s for 6 x 256^2 x 3 at lmax 8). Errors as
-/// spharm_project_equirect_f64.
+/// orbit of the sixteen cube symmetries about z, O(size^2 channels lmax^2 / 16) (about
+/// 35 ms for 6 x 256^2 x 3 at lmax 8, 1.1 s at lmax 64; floats about three times that).
+/// Errors as spharm_project_equirect_f64.
 ///
 /// # Safety
 /// faces must point to 6*size*size*channels readable doubles; out to out_len writable
