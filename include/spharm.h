@@ -821,10 +821,11 @@ int32_t spharm_project_ambient_f32(uint32_t lmax,
  * to 3 values, valid during the call) onto bands 0..lmax, into out[0 .. (lmax+1)^2), by
  * Gauss-Legendre quadrature in z (nodes points) times a uniform rule in phi (2 nodes
  * points), accumulated in double: exact for functions band-limited to degree
- * 2 nodes - 1 - lmax. f is called 2 nodes^2 times per pass of 256 outputs. Errors:
- * SPHARM_ERR_NULL_POINTER (NULL f; ctx may be NULL), SPHARM_ERR_DOMAIN (nodes 0 or above
- * 2^24), SPHARM_ERR_CALLBACK when f returns NaN or Inf (out untouched when this happens on
- * the first pass, which covers every output for lmax <= 15),
+ * 2 nodes - 1 - lmax. By rings: O(nodes^2 lmax + nodes lmax^2); f is called 2 nodes^2
+ * times to check every value first, then 2 nodes^2 times per sweep of 32 orders (about 7 ms
+ * at lmax 64 with 130 nodes). Errors: SPHARM_ERR_NULL_POINTER (NULL f; ctx may be NULL),
+ * SPHARM_ERR_DOMAIN (nodes 0 or above 2^24), SPHARM_ERR_CALLBACK when f returns NaN or Inf
+ * (out untouched, unless f changes its answer between calls at the same point),
  * SPHARM_ERR_BUFFER_TOO_SMALL.
  *
  * # Safety
@@ -858,7 +859,8 @@ int32_t spharm_project_fn_f32(uint32_t lmax,
  * k < (lmax+1)^2, dirs as x,y,z triples (normalized inside), accumulated in double. For a
  * Monte-Carlo estimate with uniform directions use weights[i] = 4 pi / count. Every sample
  * is checked first: a zero or non-finite direction, value or weight is an error and
- * nothing is written.
+ * nothing is written. Cost: one basis evaluation per sample, O(count lmax^2), summed in out
+ * itself (about 5 ms for 65536 samples at lmax 8, 0.4 s at lmax 64; floats twice that).
  *
  * # Safety
  * dirs must point to 3*count readable doubles, values and weights to count each; out to
@@ -894,7 +896,9 @@ int32_t spharm_project_samples_f32(uint32_t lmax,
  * interleaved (pixels[(j * width + i) * channels + c]); row 0 is at theta = 0 (+z); pixel
  * (i, j) covers phi in [-pi + 2 pi i/W, -pi + 2 pi (i+1)/W] and theta in
  * [pi j/H, pi (j+1)/H], sampled at its centre and weighted by its exact solid angle.
- * Sums are accumulated in double. Errors: SPHARM_ERR_BAD_IMAGE for a zero width, height or
+ * Sums are accumulated in double. By rows: O(W H channels lmax + H channels lmax^2) (about
+ * 9 ms for 1024 x 512 x 3 at lmax 8, 55 to 75 ms at lmax 64). Errors: SPHARM_ERR_BAD_IMAGE
+ * for a zero width, height or
  * channels (or a pixel count that overflows size_t), SPHARM_ERR_BAD_LENGTH when the pixel
  * buffer's size in bytes would exceed PTRDIFF_MAX, SPHARM_ERR_NON_FINITE for a NaN/Inf
  * pixel, SPHARM_ERR_BUFFER_TOO_SMALL when out_len < channels * (lmax+1)^2; out untouched
@@ -934,8 +938,10 @@ int32_t spharm_project_equirect_f32(uint32_t lmax,
  * interleaved: faces[((face * size + j) * size + i) * channels + c]. Texel directions are
  * OpenGL's (u = 2s - 1, v = 2t - 1): +X (1, -v, -u), -X (-1, -v, u), +Y (u, 1, v),
  * -Y (u, -1, -v), +Z (u, -v, 1), -Z (-u, -v, -1); each texel is weighted by its exact solid
- * angle. out[c * (lmax+1)^2 + k], accumulated in double. Errors as
- * spharm_project_equirect_f64.
+ * angle. out[c * (lmax+1)^2 + k], accumulated in double. Cost: one basis evaluation per
+ * orbit of the sixteen cube symmetries about z, O(size^2 channels lmax^2 / 16) (about
+ * 35 ms for 6 x 256^2 x 3 at lmax 8, 1.1 s at lmax 64; floats about three times that).
+ * Errors as spharm_project_equirect_f64.
  *
  * # Safety
  * faces must point to 6*size*size*channels readable doubles; out to out_len writable
@@ -2258,9 +2264,11 @@ int32_t spharm_apply_window_f32(uint32_t lmax,
  * Automatic deringing (Sloan 2017): the smallest Cesaro order delta (cutoff lmax, see
  * spharm_cesaro_window_f64) whose window w makes sum_{l,m} w_l coeffs[k] Y_k(n) >= floor
  * in every direction. Writes w_0..w_lmax to window[0..lmax] and delta to *out_delta
- * (0 when the coefficients already satisfy the floor; otherwise bisected to a relative
+ * (0 when the coefficients already satisfy the floor; otherwise narrowed to a relative
  * 1e-7, so a 1e-7 weaker window fails). The minimum over the sphere is spharm_minimum_f64's
- * (exact for lmax <= 2, a search above). Apply the window with spharm_apply_window_f64.
+ * (exact for lmax <= 2, a certified search above), followed between searches from the
+ * local minima found; about 3 ms at lmax 8 and 50 ms at lmax 64 for a delta light. Apply
+ * the window with spharm_apply_window_f64.
  * To make irradiance non-negative pass convolved (irradiance) coefficients.
  * Returns SPHARM_ERR_DOMAIN when the floor cannot be reached (the mean coeffs[0] Y_00 is
  * not above it), SPHARM_ERR_LMAX_TOO_LARGE for lmax > 64, SPHARM_ERR_BUFFER_TOO_SMALL
@@ -2387,7 +2395,8 @@ int32_t spharm_multiply_l2_f32(const float *a,
  * integral Y_k Y_j g, n = (lmax+1)^2 (row-major, symmetric), so that for every a of bands
  * 0..=lmax the matrix-vector product out * a equals spharm_multiply_f64(lmax, a, n,
  * lmax_b, b, b_len, lmax, result, n): "multiply by g, project onto bands 0..=lmax", to
- * apply many times. One product per row (cost O(lmax^2 L^3)); stack as spharm_multiply_f64.
+ * apply many times. By quadrature entry by entry, O(n^2 lmax) (about 15 ms at lmax 32 on
+ * x86-64; the matrix itself is 9.5 MB there); stack as spharm_multiply_f64.
  *
  * Reads b[0 .. (lmax_b+1)^2), writes out[0 .. n*n). Errors, in order of checking:
  * SPHARM_ERR_NULL_POINTER, SPHARM_ERR_MISALIGNED, SPHARM_ERR_BAD_LENGTH for a bad pointer
@@ -2427,8 +2436,11 @@ int32_t spharm_multiply_matrix_f32(uint32_t lmax,
  *
  * lmax <= 2: exact and global (the quadratic c + b.n + n^T Q n on the sphere, solved by a
  * 3x3 eigen-decomposition and the secular equation of the trust-region subproblem).
- * 3 <= lmax <= 64: a search (a Fibonacci grid of 32 (lmax+1)^2 points refined by compass
- * search to 1e-9 rad), which can miss a basin narrower than 0.63/(lmax+1) rad.
+ * 3 <= lmax <= 64: a search with a certificate: f on a grid of 2 (lmax+1) x 4 (lmax+1)
+ * points (O(lmax^3)), Newton's method from the best points, and a lower bound on every grid
+ * cell from Bernstein's inequality; cells whose bound is below the minimum found seed more
+ * Newton runs (a second basin within two grid spacings of a refined one can be missed).
+ * About 10 ms at lmax 64, 0.3 ms at lmax 8.
  * Returns SPHARM_ERR_LMAX_TOO_LARGE for lmax > 64, SPHARM_ERR_BUFFER_TOO_SMALL when
  * coeffs_len < (lmax+1)^2, SPHARM_ERR_NON_FINITE for a NaN/Inf coefficient,
  * SPHARM_ERR_NULL_POINTER / SPHARM_ERR_MISALIGNED for bad pointers. Nothing is written on

@@ -1432,7 +1432,8 @@ fn project_fn<T: Ffi>() {
         10.0 * tol::<T>()
     ));
     assert!(!ctx.out_of_domain);
-    assert_eq!(ctx.calls, 2 * 3 * 3);
+    // 2 nodes^2 calls to check every value, then 2 nodes^2 for the one sweep of orders.
+    assert_eq!(ctx.calls, 2 * (2 * 3 * 3));
     uninit_out::<T>(4, |p, n| unsafe {
         T::c_project_fn(1, 2, Some(dir_fn::<T>), core::ptr::null_mut(), p, n)
     });
@@ -1486,8 +1487,10 @@ fn project_fn<T: Ffi>() {
     }
 }
 
-// Beyond lmax = 15 the outputs take several passes; garbage on the first pass still leaves
-// out untouched, garbage later may leave it partly written (documented), with the error.
+// Every value is checked before anything is written (2 nodes^2 calls), then each sweep of
+// orders calls f again at every point: garbage while checking leaves out untouched, garbage
+// later (a callback that changes its answer) may leave it partly written (documented), with
+// the error.
 #[cfg(not(miri))]
 fn project_fn_passes<T: Ffi>() {
     let n = 17 * 17;
@@ -1510,7 +1513,13 @@ fn project_fn_passes<T: Ffi>() {
     assert_eq!(call(&mut ctx)(&mut a), SPHARM_ERR_CALLBACK);
     let mut ctx = Ctx::new(0.0, usize::MAX);
     let a = check(&args, SPHARM_OK, "project_fn two passes", &call(&mut ctx));
-    assert_eq!(ctx.calls, 2 * per_pass);
+    // The check, then one sweep per pass of the outputs: one for doubles (17 orders fit one
+    // sweep), a few for floats.
+    if core::mem::size_of::<T>() == 8 {
+        assert_eq!(ctx.calls, 2 * per_pass);
+    } else {
+        assert!(ctx.calls % per_pass == 0 && ctx.calls > 2 * per_pass);
+    }
     assert!(finite(a[0].data()));
 }
 
