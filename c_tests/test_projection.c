@@ -343,7 +343,8 @@ static void project_fn_tests(void)
         out[k] = SENTINEL;
     }
     CHECK_INT(spharm_project_fn_f64(2, 4, fn_f64, &ctx, out, 9 + TAIL), SPHARM_OK);
-    CHECK_INT(ctx.calls, 2 * 4 * 4);
+    /* 2 nodes^2 calls to check every value, then 2 nodes^2 for the one sweep of orders. */
+    CHECK_INT(ctx.calls, 2 * (2 * 4 * 4));
     for (k = 0; k < 9; k++) {
         CHECK_CLOSE_MSG(out[k], k == 2 ? sqrt(4 * TEST_PI / 3) : 0.0, 1e-14, "k %lu",
                         (unsigned long)k);
@@ -361,7 +362,7 @@ static void project_fn_tests(void)
         for (i = 0; i < 4; i++) {
             unsigned lmax = cases[i][0], nodes = cases[i][1];
             size_t n = ncoeffs(lmax);
-            unsigned long passes = (unsigned long)((n + 255) / 256);
+            unsigned long per = 2UL * nodes * nodes, sweeps, bits = 0;
             check_context("spharm_project_fn band-limited f (l <= 4), lmax %u, %u nodes", lmax,
                           nodes);
             for (k = 0; k < n + TAIL; k++) {
@@ -371,11 +372,17 @@ static void project_fn_tests(void)
             ctx.calls = 0;
             CHECK_INT(spharm_project_fn_f64(lmax, nodes, fn_f64, &ctx, out, n + TAIL),
                       SPHARM_OK);
-            CHECK_INT(ctx.calls, 2UL * nodes * nodes * passes); /* 2 nodes^2 per pass */
+            /* The check, then one sweep (up to 32 orders per sweep): 2 nodes^2 calls each. */
+            CHECK_INT(ctx.calls, 2 * per);
             ctx.calls = 0;
             CHECK_INT(spharm_project_fn_f32(lmax, nodes, fn_f32, &ctx, outf, n + TAIL),
                       SPHARM_OK);
-            CHECK_INT(ctx.calls, 2UL * nodes * nodes * passes);
+            /* Floats: the check, then a few passes of the outputs (about 2 log2(lmax)). */
+            while ((1UL << bits) < lmax + 1UL) {
+                bits++;
+            }
+            sweeps = ctx.calls / per;
+            CHECK(ctx.calls % per == 0 && sweeps >= 2 && sweeps <= 2 + 2 * bits);
             for (k = 0; k < n; k++) {
                 double want = k < 25 ? coef[k] : 0.0;
                 CHECK_CLOSE_MSG(out[k], want, 1e-13, "k %lu", (unsigned long)k);
@@ -608,7 +615,7 @@ static void cubemap_tests(void)
     }
 
     /* Random faces, 3 channels, against the documented rule: face order, orientation,
-     * layout, weights; lmax 10 has 3 x 121 > 256 outputs (several passes). */
+     * layout, weights; lmax 10 has 3 x 121 outputs (several passes for floats). */
     {
         const unsigned cases[][3] = {{2, 4, 1}, {3, 5, 3}, {10, 3, 3}, {1, 1, 2}};
         size_t c;

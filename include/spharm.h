@@ -287,12 +287,14 @@ int32_t spharm_eval_batch_f32(uint32_t lmax,
                               size_t out_len);
 
 /**
+ * The nine real SH values of bands 0..2 at a UNIT dir, not normalized and not checked (an l2
+ * fast path), closed form, ACN order: Y00, Y1-1 (y), Y10 (z), Y11 (x), Y2-2 (xy), Y2-1 (yz),
+ * Y20, Y21 (xz), Y22 (x^2-y^2). A non-unit dir gives the table's polynomials at dir as given
+ * (not the values at dir/|dir|), a NaN/Inf component gives NaN/Inf outputs, and so do
+ * components beyond about 1e154 (1e19 for _f32), whose squares overflow (x^2 - y^2 then
+ * gives NaN); the status is still SPHARM_OK. NULL or misaligned pointers are errors
+ * (nothing written).
  * Overlap: dir may overlap out (dir is read before out is written).
- * The nine real SH values of bands 0..2 at a UNIT direction, closed form, ACN order:
- * Y00, Y1-1 (y), Y10 (z), Y11 (x), Y2-2 (xy), Y2-1 (yz), Y20, Y21 (xz), Y22 (x^2-y^2).
- * dir is not normalized or checked: a non-unit dir gives the table's polynomials at dir as
- * given (not the values at dir/|dir|), a NaN/Inf component gives NaN/Inf outputs, and the
- * status is still SPHARM_OK. NULL or misaligned pointers are errors (nothing written).
  *
  * # Safety
  * dir must point to 3 readable doubles, out to 9 writable doubles.
@@ -301,7 +303,7 @@ int32_t spharm_eval_l2_f64(const double *dir,
                            double *out);
 
 /**
- * As spharm_eval_l2_f64, in single precision.
+ * As spharm_eval_l2_f64 (UNIT dir, not normalized and not checked), in single precision.
  *
  * # Safety
  * dir must point to 3 readable floats, out to 9 writable floats.
@@ -310,12 +312,11 @@ int32_t spharm_eval_l2_f32(const float *dir,
                            float *out);
 
 /**
+ * spharm_eval_l2_f64 at count UNIT directions, not normalized and not checked (an l2 fast
+ * path): dirs holds x,y,z triples in dirs[0 .. 3*count), out holds count rows of 9 values
+ * (out_len >= 9*count). SPHARM_ERR_BUFFER_TOO_SMALL for a short out and SPHARM_ERR_BAD_LENGTH
+ * when 9*count overflows or exceeds PTRDIFF_MAX bytes; nothing is written on error.
  * Overlap: out must not overlap dirs (SPHARM_ERR_OVERLAP).
- * spharm_eval_l2_f64 for count unit directions (x,y,z triples in dirs[0 .. 3*count)):
- * out holds count rows of 9 values (out_len >= 9*count). No normalization, no value checks
- * (see spharm_eval_l2_f64); SPHARM_ERR_BUFFER_TOO_SMALL for a short out and
- * SPHARM_ERR_BAD_LENGTH when 9*count overflows or exceeds PTRDIFF_MAX bytes; nothing is
- * written on error.
  *
  * # Safety
  * dirs must point to 3*count readable doubles; out to out_len writable doubles.
@@ -326,7 +327,8 @@ int32_t spharm_eval_l2_batch_f64(const double *dirs,
                                  size_t out_len);
 
 /**
- * As spharm_eval_l2_batch_f64, in single precision.
+ * As spharm_eval_l2_batch_f64 (UNIT directions, not normalized and not checked), in single
+ * precision.
  *
  * # Safety
  * dirs must point to 3*count readable floats; out to out_len writable floats.
@@ -337,12 +339,12 @@ int32_t spharm_eval_l2_batch_f32(const float *dirs,
                                  size_t out_len);
 
 /**
- * Overlap: out must not overlap x, y or z (SPHARM_ERR_OVERLAP); x, y and z may overlap
- * each other.
- * spharm_eval_l2_f64 for count unit directions given as separate coordinate arrays
- * x[i], y[i], z[i]; out holds 9 planes of count values: out[k * count + i] = Y_k(dir i)
- * (out_len >= 9*count). No normalization, no value checks (see spharm_eval_l2_f64);
- * length errors as spharm_eval_l2_batch_f64.
+ * spharm_eval_l2_f64 at count UNIT directions, not normalized and not checked (an l2 fast
+ * path), given as separate coordinate arrays x[i], y[i], z[i]; out holds 9 planes of count
+ * values: out[k * count + i] = Y_k(dir i) (out_len >= 9*count). Length errors as
+ * spharm_eval_l2_batch_f64.
+ * Overlap: out must not overlap x, y or z (SPHARM_ERR_OVERLAP); x, y and z may overlap each
+ * other.
  *
  * # Safety
  * x, y and z must each point to count readable doubles; out to out_len writable doubles.
@@ -355,7 +357,8 @@ int32_t spharm_eval_l2_soa_f64(const double *x,
                                size_t out_len);
 
 /**
- * As spharm_eval_l2_soa_f64, in single precision.
+ * As spharm_eval_l2_soa_f64 (UNIT directions, not normalized and not checked), in single
+ * precision.
  *
  * # Safety
  * x, y and z must each point to count readable floats; out to out_len writable floats.
@@ -411,15 +414,16 @@ int32_t spharm_eval_gradient_f32(uint32_t lmax,
                                  size_t grad_len);
 
 /**
- * Overlap: out and grad must not overlap (SPHARM_ERR_OVERLAP); dir may overlap either (it
- * is read first).
- * The nine real SH values of bands 0..2 at a UNIT direction (as spharm_eval_l2_f64) and their
- * gradients with respect to the direction, closed form: out[0..9) the values, grad[0..27)
- * three planes of 9, grad[k] = dY_k/dx, grad[9 + k] = dY_k/dy, grad[18 + k] = dY_k/dz (the
- * layout of spharm_eval_gradient_f64 at lmax = 2). dir is not normalized or checked: for a
+ * The nine real SH values of bands 0..2 and their gradients at a UNIT dir, not normalized and
+ * not checked (an l2 fast path; the values are spharm_eval_l2_f64's), closed form: out[0..9)
+ * the values, grad[0..27) three planes of 9, grad[k] = dY_k/dx, grad[9 + k] = dY_k/dy,
+ * grad[18 + k] = dY_k/dz (the layout of spharm_eval_gradient_f64 at lmax = 2). For a
  * non-unit dir the gradient is the tangential formula grad R_k(dir) - l Y_k dir at dir as
- * given, not the gradient of the basis; NaN/Inf give NaN/Inf outputs and the status is still
+ * given, not the gradient of the basis; NaN/Inf give NaN/Inf outputs, and so do components
+ * beyond about 1e102 (1e12 for _f32), whose cubes overflow; the status is still
  * SPHARM_OK. NULL or misaligned pointers are errors (nothing written).
+ * Overlap: out and grad must not overlap (SPHARM_ERR_OVERLAP); dir may overlap either (it is
+ * read first).
  *
  * # Safety
  * dir must point to 3 readable doubles, out to 9 and grad to 27 writable doubles.
@@ -429,7 +433,8 @@ int32_t spharm_eval_l2_gradient_f64(const double *dir,
                                     double *grad);
 
 /**
- * As spharm_eval_l2_gradient_f64, in single precision.
+ * As spharm_eval_l2_gradient_f64 (UNIT dir, not normalized and not checked), in single
+ * precision.
  *
  * # Safety
  * dir must point to 3 readable floats, out to 9 and grad to 27 writable floats.
@@ -569,7 +574,8 @@ int32_t spharm_complex_f32(uint32_t l,
  * Overlap: a, b and out may overlap in any way (*out is written last).
  * The inner product integral f g over the sphere of two SH functions: the dot
  * product of their first (lmax+1)^2 coefficients. SPHARM_ERR_BUFFER_TOO_SMALL when either
- * length is shorter; *out written only on success.
+ * length is shorter, SPHARM_ERR_OVERFLOW when the sum (or a partial sum) does not fit the
+ * type; *out written only on success.
  *
  * # Safety
  * a and b must point to a_len and b_len readable doubles; out to one writable double.
@@ -598,7 +604,8 @@ int32_t spharm_dot_f32(uint32_t lmax,
  * Overlap: a and b may overlap in any way, a == b included, with the result of separate
  * buffers.
  * a[k] += b[k] for k < (lmax+1)^2 (the sum of two SH functions), in place.
- * SPHARM_ERR_BUFFER_TOO_SMALL when either length is shorter; a untouched on error.
+ * SPHARM_ERR_BUFFER_TOO_SMALL when either length is shorter, SPHARM_ERR_OVERFLOW when a
+ * sum of finite values does not fit the type; a untouched on error.
  *
  * # Safety
  * a must point to a_len readable and writable doubles, b to b_len readable doubles.
@@ -622,7 +629,9 @@ int32_t spharm_add_f32(uint32_t lmax,
                        size_t b_len);
 
 /**
- * a[k] *= s for k < (lmax+1)^2, in place. SPHARM_ERR_NON_FINITE for a NaN/Inf s.
+ * a[k] *= s for k < (lmax+1)^2, in place. SPHARM_ERR_NON_FINITE for a NaN/Inf s,
+ * SPHARM_ERR_OVERFLOW when a product of finite values does not fit the type; a untouched
+ * on error.
  *
  * # Safety
  * a must point to a_len readable and writable doubles.
@@ -647,7 +656,9 @@ int32_t spharm_scale_f32(uint32_t lmax,
  * Overlap: a and b may overlap in any way, a == b included, with the result of separate
  * buffers.
  * a[k] = (1 - t) a[k] + t b[k] for k < (lmax+1)^2: linear interpolation of two SH
- * functions, in place. SPHARM_ERR_NON_FINITE for a NaN/Inf t; a untouched on error.
+ * functions, in place (computed as a[k] + t (b[k] - a[k])). SPHARM_ERR_NON_FINITE for a
+ * NaN/Inf t, SPHARM_ERR_OVERFLOW when a value (or a difference b[k] - a[k]) does not fit
+ * the type; a untouched on error.
  *
  * # Safety
  * a must point to a_len readable and writable doubles, b to b_len readable doubles.
@@ -673,12 +684,13 @@ int32_t spharm_lerp_f32(uint32_t lmax,
                         float t);
 
 /**
- * Overlap: dir may overlap coeffs (dir is read before coeffs is written).
- * Adds a directional (delta) light of the given intensity arriving from dir (normalized
- * inside): coeffs[k] += intensity * Y_k(dir) for k < (lmax+1)^2.
+ * ADDS a directional (delta) light of the given intensity arriving from dir (normalized
+ * inside) into coeffs: coeffs[k] += intensity * Y_k(dir) for k < (lmax+1)^2.
  * coeffs is read and written; its contents are not checked. Errors:
  * SPHARM_ERR_BUFFER_TOO_SMALL when coeffs_len < (lmax+1)^2, SPHARM_ERR_NON_FINITE for NaN/Inf
- * dir or intensity, SPHARM_ERR_ZERO_VECTOR; coeffs untouched on error.
+ * dir or intensity, SPHARM_ERR_ZERO_VECTOR, SPHARM_ERR_OVERFLOW when a finite coefficient
+ * plus the light does not fit the type; coeffs untouched on error.
+ * Overlap: dir may overlap coeffs (dir is read before coeffs is written).
  *
  * # Safety
  * dir must point to 3 readable doubles; coeffs to coeffs_len readable and writable doubles.
@@ -690,7 +702,7 @@ int32_t spharm_project_directional_f64(uint32_t lmax,
                                        size_t coeffs_len);
 
 /**
- * As spharm_project_directional_f64, in single precision.
+ * As spharm_project_directional_f64 (ADDS into coeffs), in single precision.
  *
  * # Safety
  * dir must point to 3 readable floats; coeffs to coeffs_len readable and writable floats.
@@ -702,12 +714,13 @@ int32_t spharm_project_directional_f32(uint32_t lmax,
                                        size_t coeffs_len);
 
 /**
- * Overlap: dir may overlap coeffs (dir is read before coeffs is written).
- * Adds a uniform cone (or distant disk) light to coeffs[0 .. (lmax+1)^2): radiance within
+ * ADDS a uniform cone (or distant disk) light into coeffs[0 .. (lmax+1)^2): radiance within
  * angular radius angle (radians, in (0, pi]) of dir (normalized inside), zero outside;
  * analytic zonal coefficients rotated to dir. coeffs is read and written. Errors:
  * SPHARM_ERR_DOMAIN for angle outside (0, pi], SPHARM_ERR_NON_FINITE, SPHARM_ERR_ZERO_VECTOR,
- * SPHARM_ERR_BUFFER_TOO_SMALL; coeffs untouched on error.
+ * SPHARM_ERR_BUFFER_TOO_SMALL, SPHARM_ERR_OVERFLOW when a finite coefficient plus the
+ * light does not fit the type; coeffs untouched on error.
+ * Overlap: dir may overlap coeffs (dir is read before coeffs is written).
  *
  * # Safety
  * dir must point to 3 readable doubles; coeffs to coeffs_len readable and writable doubles.
@@ -720,7 +733,7 @@ int32_t spharm_project_cone_f64(uint32_t lmax,
                                 size_t coeffs_len);
 
 /**
- * As spharm_project_cone_f64, in single precision.
+ * As spharm_project_cone_f64 (ADDS into coeffs), in single precision.
  *
  * # Safety
  * dir must point to 3 readable floats; coeffs to coeffs_len readable and writable floats.
@@ -733,10 +746,10 @@ int32_t spharm_project_cone_f32(uint32_t lmax,
                                 size_t coeffs_len);
 
 /**
+ * ADDS a spherical light of uniform radiance, radius radius, centred at distance distance
+ * along dir, into coeffs: the cone of half-angle asin(radius / distance) it subtends. Errors
+ * as spharm_project_cone_f64, with SPHARM_ERR_DOMAIN unless 0 < radius < distance.
  * Overlap: dir may overlap coeffs (dir is read before coeffs is written).
- * Adds a spherical light of uniform radiance, radius radius, centred at distance distance
- * along dir: the cone of half-angle asin(radius / distance) it subtends. Errors as
- * spharm_project_cone_f64, with SPHARM_ERR_DOMAIN unless 0 < radius < distance.
  *
  * # Safety
  * dir must point to 3 readable doubles; coeffs to coeffs_len readable and writable doubles.
@@ -750,7 +763,7 @@ int32_t spharm_project_sphere_light_f64(uint32_t lmax,
                                         size_t coeffs_len);
 
 /**
- * As spharm_project_sphere_light_f64, in single precision.
+ * As spharm_project_sphere_light_f64 (ADDS into coeffs), in single precision.
  *
  * # Safety
  * dir must point to 3 readable floats; coeffs to coeffs_len readable and writable floats.
@@ -764,10 +777,11 @@ int32_t spharm_project_sphere_light_f32(uint32_t lmax,
                                         size_t coeffs_len);
 
 /**
- * Overlap: up may overlap coeffs (up is read before coeffs is written).
- * Adds a two-colour hemisphere environment to coeffs: radiance sky for directions w with
+ * ADDS a two-colour hemisphere environment into coeffs: radiance sky for directions w with
  * w . up > 0, ground below (up normalized inside). Errors: SPHARM_ERR_NON_FINITE,
- * SPHARM_ERR_ZERO_VECTOR, SPHARM_ERR_BUFFER_TOO_SMALL; coeffs untouched on error.
+ * SPHARM_ERR_ZERO_VECTOR, SPHARM_ERR_BUFFER_TOO_SMALL, SPHARM_ERR_OVERFLOW when a finite
+ * coefficient plus the light does not fit the type; coeffs untouched on error.
+ * Overlap: up may overlap coeffs (up is read before coeffs is written).
  *
  * # Safety
  * up must point to 3 readable doubles; coeffs to coeffs_len readable and writable doubles.
@@ -780,7 +794,7 @@ int32_t spharm_project_hemisphere_f64(uint32_t lmax,
                                       size_t coeffs_len);
 
 /**
- * As spharm_project_hemisphere_f64, in single precision.
+ * As spharm_project_hemisphere_f64 (ADDS into coeffs), in single precision.
  *
  * # Safety
  * up must point to 3 readable floats; coeffs to coeffs_len readable and writable floats.
@@ -793,9 +807,10 @@ int32_t spharm_project_hemisphere_f32(uint32_t lmax,
                                       size_t coeffs_len);
 
 /**
- * Adds a constant (ambient) environment of the given radiance to coeffs: only
- * coeffs[0] changes, by radiance * sqrt(4 pi). Errors: SPHARM_ERR_NON_FINITE,
- * SPHARM_ERR_BUFFER_TOO_SMALL (coeffs_len < (lmax+1)^2); coeffs untouched on error.
+ * ADDS a constant (ambient) environment of the given radiance into coeffs: only coeffs[0]
+ * changes, by radiance * sqrt(4 pi). Errors: SPHARM_ERR_NON_FINITE,
+ * SPHARM_ERR_BUFFER_TOO_SMALL (coeffs_len < (lmax+1)^2), SPHARM_ERR_OVERFLOW when the new
+ * coeffs[0] does not fit the type; coeffs untouched on error.
  *
  * # Safety
  * coeffs must point to coeffs_len readable and writable doubles.
@@ -806,7 +821,7 @@ int32_t spharm_project_ambient_f64(uint32_t lmax,
                                    size_t coeffs_len);
 
 /**
- * As spharm_project_ambient_f64, in single precision.
+ * As spharm_project_ambient_f64 (ADDS into coeffs), in single precision.
  *
  * # Safety
  * coeffs must point to coeffs_len readable and writable floats.
@@ -817,16 +832,21 @@ int32_t spharm_project_ambient_f32(uint32_t lmax,
                                    size_t coeffs_len);
 
 /**
- * Projects a function given as a callback f(dir, ctx) of the unit direction (dir points
- * to 3 values, valid during the call) onto bands 0..lmax, into out[0 .. (lmax+1)^2), by
- * Gauss-Legendre quadrature in z (nodes points) times a uniform rule in phi (2 nodes
+ * OVERWRITES out[0 .. (lmax+1)^2) with the projection onto bands 0..lmax of a function given
+ * as a callback f(dir, ctx) of the unit direction (dir points to 3 values, valid during the
+ * call), by Gauss-Legendre quadrature in z (nodes points) times a uniform rule in phi (2 nodes
  * points), accumulated in double: exact for functions band-limited to degree
  * 2 nodes - 1 - lmax. By rings: O(nodes^2 lmax + nodes lmax^2); f is called 2 nodes^2
  * times to check every value first, then 2 nodes^2 times per sweep of 32 orders (about 7 ms
  * at lmax 64 with 130 nodes). Errors: SPHARM_ERR_NULL_POINTER (NULL f; ctx may be NULL),
  * SPHARM_ERR_DOMAIN (nodes 0 or above 2^24), SPHARM_ERR_CALLBACK when f returns NaN or Inf
  * (out untouched, unless f changes its answer between calls at the same point),
- * SPHARM_ERR_BUFFER_TOO_SMALL.
+ * SPHARM_ERR_BUFFER_TOO_SMALL, SPHARM_ERR_OVERFLOW when finite values of f give a
+ * coefficient beyond the type's range (out untouched; when the bound
+ * sum |w f| sqrt((2 lmax + 1)/(4 pi)) exceeds half the largest finite value, the rings are
+ * swept once more per window of 64 outputs without writing, calling f again, and the error
+ * is returned when the terms of some output sum in magnitude beyond half the largest
+ * finite value; in double also when 4 nodes max |f| exceeds half of DBL_MAX).
  *
  * # Safety
  * f must be safe to call with ctx; out must point to out_len writable doubles.
@@ -840,7 +860,7 @@ int32_t spharm_project_fn_f64(uint32_t lmax,
                               size_t out_len);
 
 /**
- * As spharm_project_fn_f64, in single precision.
+ * As spharm_project_fn_f64 (OVERWRITES out), in single precision.
  *
  * # Safety
  * f must be safe to call with ctx; out must point to out_len writable floats.
@@ -854,13 +874,19 @@ int32_t spharm_project_fn_f32(uint32_t lmax,
                               size_t out_len);
 
 /**
+ * OVERWRITES out with the projection of weighted samples: out[k] = sum_i weights[i] *
+ * values[i] * Y_k(dirs[i]) for k < (lmax+1)^2, dirs as x,y,z triples (normalized inside),
+ * accumulated in double. For a Monte-Carlo estimate with uniform directions use
+ * weights[i] = 4 pi / count. Every sample is checked first: a zero or non-finite direction,
+ * value or weight is an error and nothing is written. SPHARM_ERR_OVERFLOW (nothing
+ * written) when finite samples give a coefficient beyond the type's range: when
+ * sum |w_i v_i| sqrt((2 lmax + 1)/(4 pi)) exceeds half the largest finite value, the
+ * samples are visited once more per window of 64 outputs without writing, and the error is
+ * returned when the terms |w_i v_i Y_k(dirs[i])| of some output sum beyond half the
+ * largest finite value.
+ * Cost: one basis evaluation per sample, O(count lmax^2), summed in out itself (about 5 ms
+ * for 65536 samples at lmax 8, 0.4 s at lmax 64; floats twice that).
  * Overlap: out must not overlap dirs, values or weights (SPHARM_ERR_OVERLAP).
- * Projects weighted samples: out[k] = sum_i weights[i] * values[i] * Y_k(dirs[i]) for
- * k < (lmax+1)^2, dirs as x,y,z triples (normalized inside), accumulated in double. For a
- * Monte-Carlo estimate with uniform directions use weights[i] = 4 pi / count. Every sample
- * is checked first: a zero or non-finite direction, value or weight is an error and
- * nothing is written. Cost: one basis evaluation per sample, O(count lmax^2), summed in out
- * itself (about 5 ms for 65536 samples at lmax 8, 0.4 s at lmax 64; floats twice that).
  *
  * # Safety
  * dirs must point to 3*count readable doubles, values and weights to count each; out to
@@ -875,7 +901,7 @@ int32_t spharm_project_samples_f64(uint32_t lmax,
                                    size_t out_len);
 
 /**
- * As spharm_project_samples_f64, in single precision.
+ * As spharm_project_samples_f64 (OVERWRITES out), in single precision.
  *
  * # Safety
  * dirs must point to 3*count readable floats, values and weights to count each; out to
@@ -890,19 +916,23 @@ int32_t spharm_project_samples_f32(uint32_t lmax,
                                    size_t out_len);
 
 /**
- * Overlap: out must not overlap pixels (SPHARM_ERR_OVERLAP).
- * Projects an equirectangular image onto bands 0..lmax: out[c * (lmax+1)^2 + k] =
- * integral over the sphere of channel c times Y_k. Pixels are row-major with channels
- * interleaved (pixels[(j * width + i) * channels + c]); row 0 is at theta = 0 (+z); pixel
- * (i, j) covers phi in [-pi + 2 pi i/W, -pi + 2 pi (i+1)/W] and theta in
- * [pi j/H, pi (j+1)/H], sampled at its centre and weighted by its exact solid angle.
+ * OVERWRITES out with the projection of an equirectangular image onto bands 0..lmax:
+ * out[c * (lmax+1)^2 + k] = integral over the sphere of channel c times Y_k. Pixels are
+ * row-major with channels interleaved (pixels[(j * width + i) * channels + c]); row 0 is at
+ * theta = 0 (+z); pixel (i, j) covers phi in [-pi + 2 pi i/W, -pi + 2 pi (i+1)/W] and theta
+ * in [pi j/H, pi (j+1)/H], sampled at its centre and weighted by its exact solid angle.
  * Sums are accumulated in double. By rows: O(W H channels lmax + H channels lmax^2) (about
  * 9 ms for 1024 x 512 x 3 at lmax 8, 55 to 75 ms at lmax 64). Errors: SPHARM_ERR_BAD_IMAGE
  * for a zero width, height or
  * channels (or a pixel count that overflows size_t), SPHARM_ERR_BAD_LENGTH when the pixel
  * buffer's size in bytes would exceed PTRDIFF_MAX, SPHARM_ERR_NON_FINITE for a NaN/Inf
- * pixel, SPHARM_ERR_BUFFER_TOO_SMALL when out_len < channels * (lmax+1)^2; out untouched
- * on error.
+ * pixel, SPHARM_ERR_BUFFER_TOO_SMALL when out_len < channels * (lmax+1)^2,
+ * SPHARM_ERR_OVERFLOW when finite pixels give a coefficient beyond the type's range (when
+ * max |pixel| sqrt(4 pi (2 lmax + 1)) exceeds half the largest finite value, the image is
+ * swept once more per window of 64 outputs without writing, and the error is returned
+ * when the terms of some output sum in magnitude beyond half the largest finite value; in
+ * double also when 2 width max |pixel| exceeds half of DBL_MAX); out untouched on error.
+ * Overlap: out must not overlap pixels (SPHARM_ERR_OVERLAP).
  *
  * # Safety
  * pixels must point to width*height*channels readable doubles; out to out_len writable
@@ -917,7 +947,7 @@ int32_t spharm_project_equirect_f64(uint32_t lmax,
                                     size_t out_len);
 
 /**
- * As spharm_project_equirect_f64, in single precision.
+ * As spharm_project_equirect_f64 (OVERWRITES out), in single precision.
  *
  * # Safety
  * pixels must point to width*height*channels readable floats; out to out_len writable
@@ -932,16 +962,18 @@ int32_t spharm_project_equirect_f32(uint32_t lmax,
                                     size_t out_len);
 
 /**
- * Overlap: out must not overlap faces (SPHARM_ERR_OVERLAP).
- * Projects a cube map: six size x size faces in the OpenGL order +X, -X, +Y, -Y, +Z, -Z,
- * each row-major (row j at t = (j + 1/2)/size, column i at s = (i + 1/2)/size), channels
- * interleaved: faces[((face * size + j) * size + i) * channels + c]. Texel directions are
- * OpenGL's (u = 2s - 1, v = 2t - 1): +X (1, -v, -u), -X (-1, -v, u), +Y (u, 1, v),
- * -Y (u, -1, -v), +Z (u, -v, 1), -Z (-u, -v, -1); each texel is weighted by its exact solid
- * angle. out[c * (lmax+1)^2 + k], accumulated in double. Cost: one basis evaluation per
- * orbit of the sixteen cube symmetries about z, O(size^2 channels lmax^2 / 16) (about
+ * OVERWRITES out with the projection of a cube map: six size x size faces in the OpenGL
+ * order +X, -X, +Y, -Y, +Z, -Z, each row-major (row j at t = (j + 1/2)/size, column i at
+ * s = (i + 1/2)/size), channels interleaved:
+ * faces[((face * size + j) * size + i) * channels + c]. Texel directions are OpenGL's
+ * (u = 2s - 1, v = 2t - 1): +X (1, -v, -u), -X (-1, -v, u), +Y (u, 1, v),
+ * -Y (u, -1, -v), +Z (u, -v, 1), -Z (-u, -v, -1); each texel is weighted by its exact
+ * solid angle. out[c * (lmax+1)^2 + k], accumulated in double. Cost: one basis evaluation
+ * per orbit of the sixteen cube symmetries about z, O(size^2 channels lmax^2 / 16) (about
  * 35 ms for 6 x 256^2 x 3 at lmax 8, 1.1 s at lmax 64; floats about three times that).
- * Errors as spharm_project_equirect_f64.
+ * Errors as spharm_project_equirect_f64 (in double, SPHARM_ERR_OVERFLOW also when
+ * 32 max |texel| sqrt((2 lmax + 1)/(4 pi)) exceeds half of DBL_MAX).
+ * Overlap: out must not overlap faces (SPHARM_ERR_OVERLAP).
  *
  * # Safety
  * faces must point to 6*size*size*channels readable doubles; out to out_len writable
@@ -955,7 +987,7 @@ int32_t spharm_project_cubemap_f64(uint32_t lmax,
                                    size_t out_len);
 
 /**
- * As spharm_project_cubemap_f64, in single precision.
+ * As spharm_project_cubemap_f64 (OVERWRITES out), in single precision.
  *
  * # Safety
  * faces must point to 6*size*size*channels readable floats; out to out_len writable
@@ -989,9 +1021,10 @@ int32_t spharm_accumulator_len(uint32_t lmax,
  * spharm_accumulator_len(lmax, channels)): S[c * (lmax+1)^2 + k] += weight * value[c] *
  * Y_k(dir / |dir|) for c < channels, accumulated in double, N += 1, W += weight. dir need
  * not be unit. Errors: SPHARM_ERR_ZERO_VECTOR, SPHARM_ERR_NON_FINITE for a bad dir, value
- * or weight, SPHARM_ERR_DOMAIN for channels == 0, SPHARM_ERR_BUFFER_TOO_SMALL; acc
- * untouched on error. After any number of samples, spharm_accumulate_finish_f64 gives the
- * coefficients.
+ * or weight, SPHARM_ERR_DOMAIN for channels == 0, SPHARM_ERR_BUFFER_TOO_SMALL,
+ * SPHARM_ERR_OVERFLOW when a sum of the state (or W) would leave the double range (only
+ * for samples near 1e291 or more); acc untouched on error. After any number of samples,
+ * spharm_accumulate_finish_f64 gives the coefficients.
  *
  * # Safety
  * dir must point to 3 readable doubles, value to channels readable doubles, acc to acc_len
@@ -1063,7 +1096,8 @@ int32_t spharm_accumulate_finish_f32(uint32_t lmax,
  * doubles at least, from accumulators of the same lmax and channels): acc becomes the
  * state of both sample sets, element by element acc[i] += other[i]. The state is double
  * for both precisions, so there is no _f32 twin. Errors: SPHARM_ERR_DOMAIN for channels ==
- * 0, SPHARM_ERR_BUFFER_TOO_SMALL; acc untouched on error.
+ * 0, SPHARM_ERR_BUFFER_TOO_SMALL, SPHARM_ERR_OVERFLOW when a sum of finite values does not
+ * fit a double; acc untouched on error.
  *
  * # Safety
  * acc must point to acc_len readable and writable doubles, other to other_len readable
@@ -1102,7 +1136,8 @@ int32_t spharm_lambert_f32(uint32_t l,
  * lighting coefficients light[0 .. (lmax+1)^2) (ACN) at normal n (normalized inside).
  * This is irradiance, not exit radiance: a Lambertian surface of albedo rho reflects
  * rho / pi * E. Errors: SPHARM_ERR_BUFFER_TOO_SMALL when light_len < (lmax+1)^2,
- * SPHARM_ERR_NON_FINITE for a NaN/Inf coefficient or normal, SPHARM_ERR_ZERO_VECTOR;
+ * SPHARM_ERR_NON_FINITE for a NaN/Inf coefficient or normal, SPHARM_ERR_ZERO_VECTOR,
+ * SPHARM_ERR_OVERFLOW when the irradiance (or a partial sum) does not fit the type;
  * *out written only on success.
  *
  * # Safety
@@ -1129,8 +1164,10 @@ int32_t spharm_irradiance_f32(uint32_t lmax,
 /**
  * Overlap: out must not overlap light or normals (SPHARM_ERR_OVERLAP).
  * spharm_irradiance_f64 at count normals (x,y,z triples, normalized inside):
- * out[i] = E(normal i), out_len >= count. Every normal and coefficient is checked before
- * anything is written.
+ * out[i] = E(normal i), out_len >= count. Errors as spharm_irradiance_f64; every normal
+ * and coefficient is checked before anything is written, and so is every irradiance when
+ * the coefficients are so large (above about 1e307, or 2e37 for _f32) that one could
+ * overflow.
  *
  * # Safety
  * light must point to light_len readable doubles, normals to 3*count; out to out_len
@@ -1160,12 +1197,15 @@ int32_t spharm_irradiance_batch_f32(uint32_t lmax,
                                     size_t out_len);
 
 /**
+ * RGB irradiance at a UNIT normal, not normalized and not checked (an l2 fast path, as
+ * spharm_eval_l2_f64), from l <= 2 lighting: light holds the lighting coefficients L_{l,m}
+ * (not pre-convolved) as planar R[9] G[9] B[9] in ACN order; out_rgb[c] = E_c(n) =
+ * sum_k A_hat_l L_{c,k} Y_k(n), equal to spharm_irradiance_f64 at lmax 2 per channel.
+ * Irradiance, not exit radiance (multiply by albedo / pi for that). A non-unit normal gives
+ * the quadratic at the normal as given, which overflows to Inf or NaN beyond about 1e154
+ * (1e19 for _f32; a normal of 1e300 gives NaN) with SPHARM_OK. At a unit normal the result
+ * is finite whenever every coefficient is at most 1e300 (1e36 for _f32) in magnitude.
  * Overlap: light, normal and out_rgb may overlap in any way (out_rgb is written last).
- * RGB irradiance at a UNIT normal from l <= 2 lighting: light holds the lighting
- * coefficients L_{l,m} (not pre-convolved) as planar R[9] G[9] B[9] in ACN order;
- * out_rgb[c] = E_c(n) = sum_k A_hat_l L_{c,k} Y_k(n), equal to spharm_irradiance_f64 at
- * lmax 2 per channel. Irradiance, not exit radiance (multiply by albedo / pi for that).
- * normal is not normalized or checked (see spharm_eval_l2_f64).
  *
  * # Safety
  * light must point to 27 readable doubles, normal to 3, out_rgb to 3 writable doubles.
@@ -1175,7 +1215,8 @@ int32_t spharm_irradiance_l2_rgb_f64(const double *light,
                                      double *out_rgb);
 
 /**
- * As spharm_irradiance_l2_rgb_f64, in single precision.
+ * As spharm_irradiance_l2_rgb_f64 (UNIT normal, not normalized and not checked), in single
+ * precision.
  *
  * # Safety
  * light must point to 27 readable floats, normal to 3, out_rgb to 3 writable floats.
@@ -1185,10 +1226,12 @@ int32_t spharm_irradiance_l2_rgb_f32(const float *light,
                                      float *out_rgb);
 
 /**
+ * spharm_irradiance_l2_rgb_f64 at count UNIT normals, not normalized and not checked (an l2
+ * fast path): normals holds x,y,z triples, out holds count rows of R, G, B
+ * (out_len >= 3*count). The rule of spharm_irradiance_l2_rgb_f64 for non-unit normals and
+ * huge coefficients holds row by row.
  * Overlap: out must not overlap normals (SPHARM_ERR_OVERLAP); light may overlap out (it is
  * read first).
- * spharm_irradiance_l2_rgb_f64 for count unit normals (x,y,z triples): out holds count
- * rows of R, G, B (out_len >= 3*count).
  *
  * # Safety
  * light must point to 27 readable doubles, normals to 3*count, out to out_len writable
@@ -1201,7 +1244,8 @@ int32_t spharm_irradiance_l2_rgb_batch_f64(const double *light,
                                            size_t out_len);
 
 /**
- * As spharm_irradiance_l2_rgb_batch_f64, in single precision.
+ * As spharm_irradiance_l2_rgb_batch_f64 (UNIT normals, not normalized and not checked), in
+ * single precision.
  *
  * # Safety
  * light must point to 27 readable floats, normals to 3*count, out to out_len writable
@@ -1220,7 +1264,9 @@ int32_t spharm_irradiance_l2_rgb_batch_f32(const float *light,
  * lmax + 127. k is called twice per node (a checking pass, then the sums) with ctx
  * passed through untouched; it must not call back into spharm with out. Errors:
  * SPHARM_ERR_NULL_POINTER for a NULL k (ctx may be NULL), SPHARM_ERR_BUFFER_TOO_SMALL when
- * out_len < lmax + 1, SPHARM_ERR_CALLBACK when k returns NaN or Inf; out untouched on error.
+ * out_len < lmax + 1, SPHARM_ERR_CALLBACK when k returns NaN or Inf, SPHARM_ERR_OVERFLOW
+ * when finite kernel values give a coefficient (or a partial sum) beyond the type's range;
+ * out untouched on error.
  *
  * # Safety
  * k must be safe to call with ctx from this thread; out must point to out_len writable
@@ -1252,8 +1298,9 @@ int32_t spharm_zonal_coeffs_f32(uint32_t lmax,
  * Funk-Hecke convolution in place: coeffs_{l,m} *= sqrt(4 pi/(2l+1)) * kernel[l] for
  * bands 0..lmax (kernel[l] = k_l as from spharm_zonal_coeffs_f64). coeffs is read and
  * written. Errors: SPHARM_ERR_BUFFER_TOO_SMALL when coeffs_len < (lmax+1)^2 or
- * kernel_len < lmax + 1, SPHARM_ERR_NON_FINITE for a NaN/Inf kernel value; coeffs untouched
- * on error.
+ * kernel_len < lmax + 1, SPHARM_ERR_NON_FINITE for a NaN/Inf kernel value,
+ * SPHARM_ERR_OVERFLOW when a product of finite values does not fit the type; coeffs
+ * untouched on error.
  *
  * # Safety
  * coeffs must point to coeffs_len readable and writable doubles; kernel to kernel_len
@@ -1281,7 +1328,8 @@ int32_t spharm_convolve_f32(uint32_t lmax,
 /**
  * The radiance leaving a Lambertian surface: *out = albedo / pi * irradiance. Irradiance
  * from spharm_irradiance_* is pi times brighter than the surface it lights; this names the
- * conversion. SPHARM_ERR_NON_FINITE for NaN/Inf inputs.
+ * conversion. SPHARM_ERR_NON_FINITE for NaN/Inf inputs, SPHARM_ERR_OVERFLOW when the
+ * product does not fit the type; *out written only on success.
  *
  * # Safety
  * out must point to one writable double.
@@ -1434,15 +1482,18 @@ int32_t spharm_irradiance_bands_for_tolerance_f32(uint32_t lmax,
 
 /**
  * Overlap: input and out may be the same buffer (in place) or overlap in any way, up to
- * lmax 15 (through a 2 KiB stack copy of input); above, SPHARM_ERR_OVERLAP; rot may overlap out.
+ * lmax 15 (through a 2 KiB stack copy of input); above, SPHARM_ERR_OVERLAP. rot may
+ * overlap out.
  * Rotates the SH coefficients input[0 .. (lmax+1)^2) by the proper rotation rot (row-major
  * 3x3, acting on column vectors d -> R d) into out: sum_k out[k] Y_k(R d) ==
  * sum_k input[k] Y_k(d) for all d, i.e. the function carried along by R. Any lmax (cost about
  * (lmax+1)^3/6 steps; l <= 2 in closed form), no scratch memory (but for the copy when in
  * place). Both hold len elements. Errors: SPHARM_ERR_BUFFER_TOO_SMALL when
  * len < (lmax+1)^2, SPHARM_ERR_NON_FINITE for NaN/Inf in rot or input,
- * SPHARM_ERR_NOT_ROTATION unless R R^T = I within 1e-12 (1e-5 for _f32) and det R > 0;
- * out untouched on error.
+ * SPHARM_ERR_NOT_ROTATION unless R R^T = I within 1e-12 (1e-5 for _f32) and det R > 0,
+ * SPHARM_ERR_OVERFLOW when max |input| (2 lmax + 1) exceeds half the largest finite value
+ * (about 9e307 / (2 lmax + 1), 1.7e38 / (2 lmax + 1) for _f32), beyond which the outputs
+ * are not guaranteed to fit; out untouched on error.
  *
  * # Safety
  * rot must point to 9 readable doubles, input to len readable doubles, out to len writable
@@ -1472,7 +1523,8 @@ int32_t spharm_rotate_f32(uint32_t lmax,
  * lmax 15 (through a 2 KiB stack copy of input); above, SPHARM_ERR_OVERLAP.
  * Rotates SH coefficients about +z by angle radians (right-handed), as spharm_rotate_f64
  * with the matrix [[c, -s, 0], [s, c, 0], [0, 0, 1]], in O(lmax^2). Errors as
- * spharm_rotate_f64 (no SPHARM_ERR_NOT_ROTATION); out untouched on error.
+ * spharm_rotate_f64 (no SPHARM_ERR_NOT_ROTATION; SPHARM_ERR_OVERFLOW when sqrt(2) max |input|
+ * exceeds half the largest finite value); out untouched on error.
  *
  * # Safety
  * input must point to len readable doubles, out to len writable doubles.
@@ -1505,7 +1557,8 @@ int32_t spharm_rotate_z_f32(uint32_t lmax,
  * rotation (as spharm_rotate_f64) or, for a change of handedness, a rotation and the sign
  * (-1)^l per band. Both hold len elements. Errors:
  * SPHARM_ERR_BUFFER_TOO_SMALL when len < (lmax+1)^2, SPHARM_ERR_DOMAIN unless |map| is a
- * permutation of 1, 2, 3, SPHARM_ERR_NON_FINITE; out untouched on error.
+ * permutation of 1, 2, 3, SPHARM_ERR_NON_FINITE, SPHARM_ERR_OVERFLOW as spharm_rotate_f64
+ * (the map is applied as a rotation); out untouched on error.
  *
  * # Safety
  * map must point to 3 readable int32_t, input to len readable doubles, out to len writable
@@ -1874,7 +1927,8 @@ int32_t spharm_from_n3d_f32(uint32_t lmax,
  * (x, y, z) -> (x, z, y), times N_k A_hat_l / pi (the basis polynomial constant and the
  * Lambert factor), so that Unity's ShadeSH9 returns irradiance / pi. Errors:
  * SPHARM_ERR_BUFFER_TOO_SMALL, SPHARM_ERR_NON_FINITE, SPHARM_ERR_OVERFLOW when finite
- * values convert to ones that do not fit; out untouched on error.
+ * values convert to ones that do not fit (or exceed a tenth of the largest finite value,
+ * the bound of the axis change, a rotation); out untouched on error.
  *
  * # Safety
  * input must point to input_len readable doubles, out to out_len writable doubles.
@@ -2093,7 +2147,9 @@ int32_t spharm_from_filament_f32(const float *input,
  * the 7 x vec4 shader constants cAr, cAg, cAb, cBr, cBg, cBb, cC (28 doubles, in that
  * order), with which a shader computes irradiance
  * E_c = dot(cA_c, (n, 1)) + dot(cB_c, (n.x n.y, n.y n.z, n.z n.z, n.z n.x)) + cC[c] (n.x^2 - n.y^2)
- * at a unit normal n (examples/shaders/sh9_irradiance.glsl and .hlsl). No value checks.
+ * at a unit normal n (examples/shaders/sh9_irradiance.glsl and .hlsl). No value checks:
+ * NaN/Inf in give NaN/Inf out, and so may coefficients above 1e300 (1e36 for _f32) in
+ * magnitude, whose scaled sums can overflow to Inf; the status is still SPHARM_OK.
  *
  * # Safety
  * light must point to 27 readable doubles, out to 28 writable doubles.
@@ -2115,7 +2171,8 @@ int32_t spharm_pack_vec4x7_f32(const float *light,
  * Packs l <= 2 RGB lighting (planar R[9] G[9] B[9]) into Ramamoorthi & Hanrahan's three
  * symmetric 4x4 matrices M_r, M_g, M_b (48 doubles, each row-major), with which
  * E_c = n_h^T M_c n_h for n_h = (x, y, z, 1) and a unit normal (the 3 x mat4 layout of
- * examples/shaders). No value checks.
+ * examples/shaders). No value checks: as spharm_pack_vec4x7_f64, NaN/Inf in give NaN/Inf
+ * out, and so may coefficients above 1e300 (1e36 for _f32) in magnitude.
  *
  * # Safety
  * light must point to 27 readable doubles, out to 48 writable doubles.
@@ -2317,7 +2374,11 @@ int32_t spharm_non_negative_window_f32(uint32_t lmax,
  * SPHARM_ERR_BUFFER_TOO_SMALL when a_len, b_len or out_len is short; SPHARM_ERR_OVERLAP when
  * the written part of out overlaps the read part of a or b (in-place products are not
  * supported: use a separate output buffer; earlier builds returned SPHARM_ERR_DOMAIN
- * here); SPHARM_ERR_NON_FINITE for NaN or infinity in the read part of a or b. out is
+ * here); SPHARM_ERR_NON_FINITE for NaN or infinity in the read part of a or b;
+ * SPHARM_ERR_OVERFLOW when 256 sum |a| sum |b| Y_a Y_b Y_out (Y_x = sqrt((2 l_x + 1)/(4 pi)))
+ * exceeds half the largest finite value, the bound that keeps every value of the
+ * computation in range (past about 1e150 in double, 1e17 in float, for coefficients of a
+ * few units). out is
  * untouched on error.
  *
  * # Safety
@@ -2362,7 +2423,8 @@ int32_t spharm_multiply_f32(uint32_t lmax_a,
  * Reads a[0..9) and b[0..9), writes out[0..9). The inputs are copied first, so out may be
  * the same buffer as a or b (in-place products work). Errors: SPHARM_ERR_NULL_POINTER,
  * SPHARM_ERR_MISALIGNED, SPHARM_ERR_BAD_LENGTH; SPHARM_ERR_BUFFER_TOO_SMALL when a length
- * is below 9; SPHARM_ERR_NON_FINITE for NaN or infinity in a or b; out untouched on error.
+ * is below 9; SPHARM_ERR_NON_FINITE for NaN or infinity in a or b; SPHARM_ERR_OVERFLOW
+ * when a product of finite values does not fit the type; out untouched on error.
  *
  * # Safety
  * a must point to a_len readable doubles, b to b_len readable doubles, out to out_len
@@ -2403,7 +2465,8 @@ int32_t spharm_multiply_l2_f32(const float *a,
  * or length; SPHARM_ERR_LMAX_TOO_LARGE when lmax or lmax_b exceeds 32;
  * SPHARM_ERR_BUFFER_TOO_SMALL when b_len < (lmax_b+1)^2 or out_len < n*n;
  * SPHARM_ERR_OVERLAP when the written part of out overlaps the read part of b;
- * SPHARM_ERR_NON_FINITE for NaN or infinity in b. out is untouched on error.
+ * SPHARM_ERR_NON_FINITE for NaN or infinity in b; SPHARM_ERR_OVERFLOW as
+ * spharm_multiply_f64 with a unit a. out is untouched on error.
  *
  * # Safety
  * b must point to b_len readable doubles, out to out_len writable doubles.
@@ -2443,8 +2506,9 @@ int32_t spharm_multiply_matrix_f32(uint32_t lmax,
  * About 10 ms at lmax 64, 0.3 ms at lmax 8.
  * Returns SPHARM_ERR_LMAX_TOO_LARGE for lmax > 64, SPHARM_ERR_BUFFER_TOO_SMALL when
  * coeffs_len < (lmax+1)^2, SPHARM_ERR_NON_FINITE for a NaN/Inf coefficient,
- * SPHARM_ERR_NULL_POINTER / SPHARM_ERR_MISALIGNED for bad pointers. Nothing is written on
- * error.
+ * SPHARM_ERR_OVERFLOW when the extremum does not fit the type (it can exceed the largest
+ * coefficient by sum_l (2l+1)/sqrt(4 pi)), SPHARM_ERR_NULL_POINTER /
+ * SPHARM_ERR_MISALIGNED for bad pointers. Nothing is written on error.
  *
  * # Safety
  * coeffs must point to coeffs_len readable doubles, out_value to 1 and out_dir to 3
@@ -2503,7 +2567,8 @@ int32_t spharm_maximum_f32(uint32_t lmax,
  * (L_11, L_1-1, L_10) the linear irradiance R0 + 2 R1.n, r = min(|R1|/R0, 1),
  * p = 1 + 2r, a = (1-r)/(1+r), q = (1 + n.R1/|R1|)/2. Never negative, same mean as the
  * linear irradiance; 0 when R0 <= 0. Returns SPHARM_ERR_NON_FINITE, SPHARM_ERR_ZERO_VECTOR
- * (n = 0) or a pointer error; nothing is written on error.
+ * (n = 0), SPHARM_ERR_OVERFLOW when the result does not fit the type (float coefficients
+ * near its largest value) or a pointer error; nothing is written on error.
  *
  * # Safety
  * l1 must point to 4 readable doubles, n to 3, out to 1 writable double.
@@ -2553,7 +2618,8 @@ int32_t spharm_geomerics_radiance_f32(const float *l1,
  * (L_11, L_1-1, L_10) (+z when band 1 is zero) and *out_zonal = sqrt(4 pi/5)
  * sum_m L_2m Y_2m(axis), the least-squares zonal band-2 coefficient about it. Exact for
  * lighting zonal about its band-1 direction (a delta light, a cone). Returns
- * SPHARM_ERR_NON_FINITE or a pointer error; nothing is written on error.
+ * SPHARM_ERR_NON_FINITE, SPHARM_ERR_OVERFLOW when the zonal coefficient does not fit the
+ * type, or a pointer error; nothing is written on error.
  *
  * # Safety
  * light must point to 9 readable doubles; out_l1 to 4, out_zonal to 1, out_axis to 3
@@ -2611,8 +2677,11 @@ int32_t spharm_zh3_fit_rgb_f32(const float *light,
  * Overlap: l1, axis, dir and out may overlap in any way (*out is written last).
  * The ZH3 function l1[4] . Y(dir) + zonal Y_20(axis . dir) (Y_20(t) = sqrt(5/pi)/4
  * (3t^2 - 1); dir normalized inside, axis used as given) to *out: the radiance of ZH3
- * lighting. Returns SPHARM_ERR_NON_FINITE, SPHARM_ERR_ZERO_VECTOR (dir = 0) or a pointer
- * error; nothing is written on error.
+ * lighting. Returns SPHARM_ERR_NON_FINITE, SPHARM_ERR_ZERO_VECTOR (dir = 0),
+ * SPHARM_ERR_OVERFLOW when the value (or a term of it) leaves the type's range (huge
+ * coefficients, or an axis so far from unit length, beyond about 1e154, that
+ * (axis . dir)^2 overflows, even for a zero zonal) or a pointer error; nothing is written
+ * on error.
  *
  * # Safety
  * l1 must point to 4 readable doubles, axis and dir to 3 each, out to 1 writable double.
@@ -2672,7 +2741,8 @@ int32_t spharm_zh3_irradiance_f32(const float *l1,
  * sense, L_c . Y(dir) / ((lmax+1)^2/(4 pi)). A single delta light gives back its direction
  * and colour; ambient a_c adds 4 pi a_c/(lmax+1)^2 to out_rgb[c]. Returns SPHARM_ERR_DOMAIN
  * for lmax = 0, SPHARM_ERR_ZERO_VECTOR when the weighted band 1 is zero,
- * SPHARM_ERR_BUFFER_TOO_SMALL, SPHARM_ERR_NON_FINITE, SPHARM_ERR_LMAX_TOO_LARGE or a
+ * SPHARM_ERR_BUFFER_TOO_SMALL, SPHARM_ERR_NON_FINITE, SPHARM_ERR_LMAX_TOO_LARGE,
+ * SPHARM_ERR_OVERFLOW when the weighted band 1 or a colour does not fit the type, or a
  * pointer error; nothing is written on error.
  *
  * # Safety

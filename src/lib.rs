@@ -14,12 +14,15 @@
 //!   ([`convention::to_condon_shortley`] converts).
 //! - The real basis is orthonormal on the sphere. Coefficients are in ACN order,
 //!   `k = l^2 + l + m` ([`acn`]); bands `0..=lmax` take `(lmax+1)^2` slots ([`count`]).
-//! - **Input rule.** Functions with `l1` or `l2` in their name are the closed-form fast
-//!   paths: they take a *unit* direction and check nothing (a non-unit input gives the
-//!   polynomials evaluated as given). Functions whose name ends in `_unit` also take a unit
-//!   direction but check that it is finite. Every other function normalizes any finite
-//!   non-zero direction, and returns [`Error::ZeroVector`] or [`Error::NonFinite`] instead
-//!   of a NaN.
+//! - **Input rule.** Functions with `l1` or `l2` in their name that take a direction are
+//!   the closed-form fast paths: they take a *unit* direction (any direction for the solid
+//!   harmonics of [`basis::solid_l2_gradient`]) and check nothing (a non-unit input gives
+//!   the polynomials evaluated as given); so do the shader-packing evaluators
+//!   [`format::eval_vec4x7`] and [`format::eval_mat4x3`], which mirror the shader code.
+//!   Functions whose name ends in `_unit` also take a unit direction: those that return a
+//!   `Result` check that it is finite, the by-value `_const_unit` forms check nothing.
+//!   Every other function normalizes any finite non-zero direction, and returns
+//!   [`Error::ZeroVector`] or [`Error::NonFinite`] instead of a NaN.
 //! - Functions return `Result<_, Error>` and write nothing on error.
 //!
 //! ## Map
@@ -27,7 +30,7 @@
 //! | --- | --- |
 //! | [`basis`] | the real basis: l <= 2 closed forms, const-generic `LMAX`, runtime `lmax`, batches, angle forms, gradients |
 //! | [`legendre`] | `P_l^m` ([`legendre::plm`]), fully normalized `N_l^m` ([`legendre::nlm`]), complex `Y_l^m` ([`legendre::ylm`]) |
-//! | [`coeffs`] | coefficient vectors [`Coeffs`], [`Channels`], [`Rgb`], and slice arithmetic |
+//! | [`coeffs`] | coefficient vectors [`Coeffs`], [`Channels`], [`Rgb`], `ShVec` (runtime band limit, feature `heapless`), and slice arithmetic |
 //! | [`light`] | analytic lights (delta, cone, sphere, hemisphere, ambient), which **add** into coefficients |
 //! | [`project`] | sampled projections (callback, samples, equirect, cube map), which **overwrite**; the streaming [`project::Accumulator`] |
 //! | [`irradiance`](mod@irradiance) | Lambert `A_hat_l`, irradiance, Funk-Hecke convolution, zonal kernels, truncation error and the band choice |
@@ -40,8 +43,13 @@
 //! | [`quadrature`] | Gauss-Legendre nodes |
 //!
 //! The everyday items are also at the root: [`eval`], [`eval_unit`], [`eval_const`],
-//! [`eval_l2`], [`irradiance()`](fn@irradiance), [`irradiance_l2_rgb`], [`Coeffs`], [`Rgb`], [`Error`],
-//! [`Real`], [`acn`], [`count`], [`LMAX_LIMIT`].
+//! [`eval_l2`], [`irradiance()`](fn@irradiance), [`irradiance_l2_rgb`], [`Coeffs`], [`Rgb`],
+//! `ShVec` (feature `heapless`), [`Error`], [`Real`], [`acn`], [`count`], [`LMAX_LIMIT`].
+//!
+//! ## Cargo features
+//! - `heapless` (default): `coeffs::ShVec`, coefficients of a band limit chosen at run time
+//!   up to a compile-time capacity, in a `heapless::Vec`. Without it
+//!   (`default-features = false`) the only dependency is `libm`.
 //!
 //! ```
 //! // The nine l <= 2 coefficients of a directional light from +z, intensity 1 (MATH.md (20)):
@@ -68,6 +76,7 @@
 mod error;
 mod index;
 mod kernels;
+mod range;
 mod real;
 mod trig;
 
@@ -86,11 +95,23 @@ pub mod rotate;
 pub mod window;
 
 pub use basis::{eval, eval_const, eval_l2, eval_unit};
+#[cfg(feature = "heapless")]
+pub use coeffs::ShVec;
 pub use coeffs::{Channels, Coeffs, Rgb};
 pub use error::Error;
 pub use index::{LMAX_LIMIT, Order, acn, count, degree_order};
 pub use irradiance::{eval as irradiance, l2_rgb as irradiance_l2_rgb};
 pub use real::Real;
+
+/// Pages for each kind of user, from `docs/`: their Rust code blocks are doctests.
+pub mod guide {
+    #[doc = include_str!("../docs/firmware.md")]
+    pub mod firmware {}
+
+    #[cfg(feature = "heapless")]
+    #[doc = include_str!("../docs/rust-engine.md")]
+    pub mod rust_engine {}
+}
 
 /// Items public only for the C ABI crate (`spharm-capi`), which checks its pointers before
 /// it calls them, and instantiates the lane kernels a second time with AVX2 enabled. Not a
@@ -98,10 +119,16 @@ pub use real::Real;
 #[doc(hidden)]
 pub mod internal {
     pub use crate::basis::gradient::solid_in_range;
+    pub use crate::coeffs::{add_fits, lerp_fits};
     pub use crate::irradiance::convolve::zonal_coeffs_into;
+    pub use crate::irradiance::eval_batch_into as irradiance_batch_into;
+    pub use crate::product::in_range as multiply_in_range;
     pub use crate::project::accumulate::accumulate_finish;
+    pub use crate::project::cubemap::cubemap_into as project_cubemap_into;
     pub use crate::project::equirect::equirect_into as project_equirect_into;
     pub use crate::project::function::function_into as project_fn_into;
+    pub use crate::project::samples::samples_into as project_samples_into;
+    pub use crate::rotate::{in_range as rotate_in_range, z_in_range as rotate_z_in_range};
 
     /// The lane kernels.
     pub mod kernels {
@@ -109,3 +136,8 @@ pub mod internal {
         pub use crate::kernels::lanes::*;
     }
 }
+
+/// The README's Rust code, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -155,27 +155,27 @@ fn merging_two_accumulators_equals_one() {
     assert_eq!(left.state(), &before[..]);
 }
 
-#[test]
-fn normalizations_estimate_known_integrals() {
-    // f(d) = 1 + z has coefficients L00 = sqrt(4 pi), L10 = sqrt(4 pi / 3), the rest 0.
-    // Stratified uniform directions (z in N equal bands, equally spaced phi): the
-    // UniformSphere, PerSample (w = 1/pdf = 4 pi) and TotalWeight estimates converge.
-    let lmax = 2;
-    let (nz, nphi) = (64usize, 32usize);
-    let mut state = [0.0; 2 + 9];
-    let mut st_pdf = [0.0; 2 + 9];
-    let mut acc = Accumulator::new(lmax, 1, &mut state).unwrap();
-    let mut acc_pdf = Accumulator::new(lmax, 1, &mut st_pdf).unwrap();
-    for i in 0..nz {
-        let z = -1.0 + (2.0 * i as f64 + 1.0) / nz as f64;
+/// The product rule of the `nz`-node Gauss-Legendre rule in z and `nphi` equally spaced
+/// azimuths: each direction with its share `q` of the sphere (the shares sum to 4 pi).
+fn product_rule(nz: usize, nphi: usize) -> Vec<([f64; 3], f64)> {
+    let mut rule = Vec::new();
+    for (z, w) in support::gauss_legendre(nz) {
         let s = (1.0 - z * z).sqrt();
         for j in 0..nphi {
             let p = 2.0 * PI * (j as f64 + 0.5) / nphi as f64;
-            let d = [s * p.cos(), s * p.sin(), z];
-            acc.add(d, &[1.0 + z], 1.0).unwrap();
-            acc_pdf.add(d, &[1.0 + z], 4.0 * PI).unwrap();
+            rule.push(([s * p.cos(), s * p.sin(), z], w * 2.0 * PI / nphi as f64));
         }
     }
+    rule
+}
+
+#[test]
+fn normalizations_estimate_known_integrals() {
+    // f(d) = 1 + z has coefficients L00 = sqrt(4 pi), L10 = sqrt(4 pi / 3), the rest 0.
+    // The integrands (1 + z) Y_k, l <= 2, have degree <= 3 in z and azimuthal order <= 2,
+    // so a product rule of >= 2 Gauss-Legendre nodes in z (exact to degree 2 nz - 1) and
+    // 32 azimuths integrates them exactly: every estimate below is exact up to rounding.
+    let lmax = 2;
     let want = [
         (4.0 * PI).sqrt(),
         0.0,
@@ -187,19 +187,54 @@ fn normalizations_estimate_known_integrals() {
         0.0,
         0.0,
     ];
-    for (norm, a) in [
+    // Rounding only: at most a few hundred terms of order 1.
+    let check = |cases: &[(Normalization, &Accumulator<'_>)]| {
+        for &(norm, a) in cases {
+            let mut out = [0.0f64; 9];
+            a.finish(norm, &mut out).unwrap();
+            for k in 0..9 {
+                assert_close!(out[k], want[k], 1e-13, "{norm:?} k {k}");
+            }
+        }
+    };
+
+    // The 2-node rule has equal weights (nodes +-1/sqrt(3), weights 1), so its points are
+    // equally weighted samples: UniformSphere (unit weights), PerSample (w = 1/pdf = 4 pi)
+    // and TotalWeight (either) are exact.
+    let rule = product_rule(2, 32);
+    let q = 4.0 * PI / rule.len() as f64;
+    assert!(rule.iter().all(|&(_, w)| (w - q).abs() < 1e-15));
+    let mut state = [0.0; 2 + 9];
+    let mut st_pdf = [0.0; 2 + 9];
+    let mut acc = Accumulator::new(lmax, 1, &mut state).unwrap();
+    let mut acc_pdf = Accumulator::new(lmax, 1, &mut st_pdf).unwrap();
+    for &(d, _) in &rule {
+        acc.add(d, &[1.0 + d[2]], 1.0).unwrap();
+        acc_pdf.add(d, &[1.0 + d[2]], 4.0 * PI).unwrap();
+    }
+    check(&[
         (Normalization::UniformSphere, &acc),
         (Normalization::TotalWeight, &acc),
         (Normalization::PerSample, &acc_pdf),
         (Normalization::TotalWeight, &acc_pdf),
-    ] {
-        let mut out = [0.0f64; 9];
-        a.finish(norm, &mut out).unwrap();
-        for k in 0..9 {
-            // The midpoint rule in z has error O(1/nz^2) on the z^2 terms.
-            assert_close!(out[k], want[k], 2e-3, "{norm:?} k {k}");
-        }
+    ]);
+
+    // Unequal weights: the 6-node rule, each sample weighted by its share q, so that
+    // TotalWeight (weights q) and PerSample (weights N q: S / N is the rule's sum) are exact.
+    let rule = product_rule(6, 32);
+    let n = rule.len() as f64;
+    let mut st_q = [0.0; 2 + 9];
+    let mut st_nq = [0.0; 2 + 9];
+    let mut acc_q = Accumulator::new(lmax, 1, &mut st_q).unwrap();
+    let mut acc_nq = Accumulator::new(lmax, 1, &mut st_nq).unwrap();
+    for &(d, q) in &rule {
+        acc_q.add(d, &[1.0 + d[2]], q).unwrap();
+        acc_nq.add(d, &[1.0 + d[2]], n * q).unwrap();
     }
+    check(&[
+        (Normalization::TotalWeight, &acc_q),
+        (Normalization::PerSample, &acc_nq),
+    ]);
 }
 
 #[test]

@@ -22,7 +22,7 @@ use proptest::prelude::*;
 use proptest::sample::select;
 use spharm::{Error, LMAX_LIMIT};
 use std::f64::consts::PI;
-use support::band_norm;
+use support::{band_norm, rotation_from};
 
 type Mat = [f64; 9];
 
@@ -76,28 +76,6 @@ fn transpose(a: &Mat) -> Mat {
 
 fn apply(a: &Mat, d: [f64; 3]) -> [f64; 3] {
     [0, 1, 2].map(|i| a[3 * i] * d[0] + a[3 * i + 1] * d[1] + a[3 * i + 2] * d[2])
-}
-
-/// The rotation of a unit quaternion (Shoemake's uniform sampling from three uniforms).
-fn rotation_from(u1: f64, u2: f64, u3: f64) -> Mat {
-    let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-    let (w, x, y, z) = (
-        a * (2.0 * PI * u2).sin(),
-        a * (2.0 * PI * u2).cos(),
-        b * (2.0 * PI * u3).sin(),
-        b * (2.0 * PI * u3).cos(),
-    );
-    [
-        1.0 - 2.0 * (y * y + z * z),
-        2.0 * (x * y - w * z),
-        2.0 * (x * z + w * y),
-        2.0 * (x * y + w * z),
-        1.0 - 2.0 * (x * x + z * z),
-        2.0 * (y * z - w * x),
-        2.0 * (x * z - w * y),
-        2.0 * (y * z + w * x),
-        1.0 - 2.0 * (x * x + y * y),
-    ]
 }
 
 /// Random rotations, and the awkward ones: identity, half and quarter turns about the axes
@@ -452,7 +430,7 @@ fn any_lmax() -> impl Strategy<Value = usize> {
     prop_oneof![
         8 => 0usize..=12,
         1 => select(vec![
-            LMAX_LIMIT - 1, LMAX_LIMIT, LMAX_LIMIT + 1, 1 << 32, usize::MAX / 2, usize::MAX,
+            LMAX_LIMIT - 1, LMAX_LIMIT, LMAX_LIMIT + 1, 1 << (usize::BITS / 2), usize::MAX / 2, usize::MAX,
         ]),
     ]
 }
@@ -640,8 +618,12 @@ proptest! {
         let r = spharm::irradiance::zonal_coeffs(lmax, |x| { calls += 1; a * x + b }, &mut o);
         prop_assert!(untouched_on_err(&r, &[&out], &[&o]));
         if r.is_err() {
-            // Every error is found before the kernel runs, except the kernel's own.
-            prop_assert!(calls == 0 || r == Err(Error::Callback), "{:?} after {} calls", r, calls);
+            // Every error is found before the kernel runs, except the kernel's own and an
+            // overflow of its (finite) values.
+            prop_assert!(
+                calls == 0 || r == Err(Error::Callback) || r == Err(Error::Overflow),
+                "{:?} after {} calls", r, calls
+            );
         }
         if lmax <= 12 && lmax < out.len() && a.abs() <= 1e300 && b.abs() <= 1e300 {
             // A finite kernel of a valid band limit into a long enough slice succeeds.
@@ -653,20 +635,17 @@ proptest! {
     fn projection_entry_points_never_panic(
         lmax in any_lmax(), nodes in prop_oneof![4 => 0usize..=10, 1 => select(vec![(1 << 24) + 1, usize::MAX])],
         value in any_f64(), out in any_buf(), pixels in any_buf(),
-        w in prop_oneof![3 => 0usize..=6, 1 => select(vec![usize::MAX, 1 << 40])],
-        h in prop_oneof![3 => 0usize..=6, 1 => select(vec![usize::MAX, 1 << 40])],
-        ch in prop_oneof![3 => 0usize..=3, 1 => select(vec![usize::MAX, 1 << 40])],
+        w in prop_oneof![3 => 0usize..=6, 1 => select(vec![usize::MAX, 1 << (usize::BITS * 5 / 8)])],
+        h in prop_oneof![3 => 0usize..=6, 1 => select(vec![usize::MAX, 1 << (usize::BITS * 5 / 8)])],
+        ch in prop_oneof![3 => 0usize..=3, 1 => select(vec![usize::MAX, 1 << (usize::BITS * 5 / 8)])],
         dirs in prop::collection::vec(any_dir(), 0..=4), weights in any_buf(),
     ) {
         let mut o = out.clone();
-        let mut calls = 0usize;
+        // A callback that returns garbage in part of the sphere, the same at every call (one
+        // that changes its answers between calls may leave out partly written, documented).
         let r = spharm::project::function(lmax, nodes, |d| {
-            calls += 1;
-            // A callback that returns garbage now and then.
-            if calls % 7 == 3 { value } else { d[2] }
+            if d[0] > 0.3 { value } else { d[2] }
         }, &mut o);
-        // out is untouched on error when the error comes from the first pass, which covers
-        // every output for lmax <= 15 (the callback's garbage shows there first).
         prop_assert!(untouched_on_err(&r, &[&out], &[&o]));
         if r.is_ok() && value.abs() <= 1e300 {
             prop_assert!(all_finite(&o[..count(lmax)]));
@@ -701,9 +680,12 @@ proptest! {
         let mut o = b.clone();
         let r = spharm::rotate::by_matrix(lmax, &rot, &a, &mut o);
         prop_assert!(untouched_on_err(&r, &[&b], &[&o]));
-        // Ok exactly when every check passes.
+        // Ok exactly when every check passes, the documented range included
+        // (max |a| (2 lmax + 1) at most half the largest finite value).
         let valid = spharm::count(lmax).filter(|_| lmax <= LMAX_LIMIT).is_some_and(|n| {
             a.len() >= n && b.len() >= n && all_finite(&a[..n]) && spharm::rotate::check_matrix(&rot).is_ok()
+                && a[..n].iter().fold(0.0f64, |m, v| m.max(v.abs())) * (2 * lmax + 1) as f64
+                    <= 0.5 * f64::MAX
         });
         prop_assert_eq!(r.is_ok(), valid, "{:?}", r);
         if r.is_ok() && moderate(&a) {

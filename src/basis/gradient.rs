@@ -353,15 +353,16 @@ fn l2_tangential<T: Real>(u: [T; 3], y: &[T; 9], s: Scale<T>) -> [[T; 3]; 9] {
     g
 }
 
-/// The real basis for bands 0..=2 at a unit direction and its gradient with respect to the
-/// direction: `(Y, grad)` with `Y` equal to [`eval_l2`](crate::eval_l2) and `grad[k] =
-/// [d/dx, d/dy, d/dz]` of `Y_k(d / |d|)` at `d = dir`.
+/// The real basis for bands 0..=2 and its gradient at a unit `dir`, not normalized and not
+/// checked (an `l2` fast path): `(Y, grad)` with `Y` equal to [`eval_l2`](crate::eval_l2)
+/// and `grad[k] = [d/dx, d/dy, d/dz]` of `Y_k(d / |d|)` at `d = dir`.
 ///
 /// Assumes `|dir| = 1` and does not check (the fast path; NaN in gives NaN out). For other
 /// inputs the values are [`eval_l2`](crate::eval_l2)'s polynomials at `dir` as given and the
 /// gradient is `grad R_k(dir) - l Y_k dir`, the tangential formula at `dir`, which is the
 /// gradient of neither the basis nor the polynomials there (off by about `l | |dir| - 1 |` of the
-/// gradient norm). Use [`eval_gradient`] or [`eval_gradient_const`] to normalize.
+/// gradient norm); components beyond about 1e102 (f64) or 1e12 (f32) overflow its cubic
+/// terms to infinity or NaN. Use [`eval_gradient`] or [`eval_gradient_const`] to normalize.
 /// Cost: about 60 multiplications and additions, no division, no square root.
 ///
 /// Accuracy: a few ulp of the gradient norm `sqrt(l(l+1)(2l+1)/(4 pi))` (the closed form);
@@ -384,8 +385,9 @@ pub fn eval_l2_gradient<T: Real>(dir: [T; 3]) -> ([T; 9], [[T; 3]; 9]) {
 }
 
 /// The solid harmonics `R_{l,m}(dir) = |dir|^l Y_{l,m}(dir / |dir|)` of bands 0..=2 and their
-/// gradients, as the closed-form polynomials (any `dir`, zero included; no checks):
-/// `(R, grad)` with `grad[k] = [d/dx, d/dy, d/dz] R_k(dir)`, ACN order.
+/// gradients at any `dir` (zero included), not checked (an `l2` fast path, which needs no
+/// unit input here): `(R, grad)` with `grad[k] = [d/dx, d/dy, d/dz] R_k(dir)`, ACN order,
+/// as the closed-form polynomials.
 ///
 /// `R` is MATH.md (26) read as homogeneous polynomials: `R_{1,1} = sqrt(3/(4 pi)) x`,
 /// `R_{2,0} = 1/4 sqrt(5/pi) (2z^2 - x^2 - y^2)`, `R_{2,2} = 1/4 sqrt(15/pi) (x^2 - y^2)`, ...
@@ -497,11 +499,17 @@ fn put_planes<'a, T: Copy>(
     }
 }
 
-/// The `(lmax+1)^2` count and the `3 (lmax+1)^2` gradient length, checked.
+/// `out` and `grad` cut to the `n = (lmax+1)^2` values and `3 n` gradient entries of bands
+/// `0..=lmax` (lengths checked), and `n`.
 #[inline]
-fn checked_lengths(lmax: usize) -> Result<(usize, usize), Error> {
+fn outputs<'a, 'b, T>(
+    lmax: usize,
+    out: &'a mut [T],
+    grad: &'b mut [T],
+) -> Result<(usize, &'a mut [T], &'b mut [T]), Error> {
     let n = checked_count(lmax)?;
-    Ok((n, n.checked_mul(3).ok_or(Error::LmaxTooLarge)?))
+    let n3 = n.checked_mul(3).ok_or(Error::LmaxTooLarge)?;
+    Ok((n, prefix_mut(out, n)?, prefix_mut(grad, n3)?))
 }
 
 #[inline(always)]
@@ -557,9 +565,7 @@ pub fn eval_gradient<T: Real>(
     out: &mut [T],
     grad: &mut [T],
 ) -> Result<(), Error> {
-    let (n, n3) = checked_lengths(lmax)?;
-    let out = prefix_mut(out, n)?;
-    let grad = prefix_mut(grad, n3)?;
+    let (n, out, grad) = outputs(lmax, out, grad)?;
     let p = polar(dir)?;
     if lmax <= 2 {
         let y = match l2::safe_norm2(dir) {
@@ -585,8 +591,8 @@ fn spherical_dyn<T: Real>(lmax: usize, u: [T; 3], y: &[T], s: Scale<T>, grad: &m
     ladder_dyn(lmax, y, tangential(u, y, s, put_planes(gx, gy, gz)));
 }
 
-/// As [`eval_gradient`], for a direction the caller guarantees to be unit: no normalization
-/// (values as [`eval_unit`](crate::eval_unit), bit for bit).
+/// As [`eval_gradient`] at a unit `dir`, not normalized but checked finite (a `_unit`
+/// form); the values are [`eval_unit`](crate::eval_unit)'s, bit for bit.
 ///
 /// The promise `|dir| = 1` is not checked. For other inputs the results are the formulas
 /// at `dir` as given: the values are the recurrence run at `dir`, the gradient is
@@ -608,9 +614,7 @@ pub fn eval_gradient_unit<T: Real>(
     out: &mut [T],
     grad: &mut [T],
 ) -> Result<(), Error> {
-    let (n, n3) = checked_lengths(lmax)?;
-    let out = prefix_mut(out, n)?;
-    let grad = prefix_mut(grad, n3)?;
+    let (n, out, grad) = outputs(lmax, out, grad)?;
     if !dir.iter().all(|c| c.is_finite()) {
         return Err(Error::NonFinite);
     }
@@ -654,8 +658,8 @@ pub fn eval_gradient_const<T: Real, const N: usize>(
     Ok(spherical_const(p.unit, p.inverse()))
 }
 
-/// As [`eval_gradient_const`] for a direction the caller guarantees to be unit (the promise
-/// and its failure as for [`eval_gradient_unit`]): no checks, no normalization, no error.
+/// As [`eval_gradient_const`] at a unit `dir`, not normalized and not checked (a by-value
+/// `_const_unit` form: no error); the promise and its failure as for [`eval_gradient_unit`].
 ///
 /// ```
 /// let (y, g): ([f32; 9], [[f32; 3]; 9]) = spharm::basis::eval_gradient_const_unit([0.0, 1.0, 0.0]);
@@ -788,9 +792,7 @@ pub fn solid_gradient<T: Real>(
     out: &mut [T],
     grad: &mut [T],
 ) -> Result<(), Error> {
-    let (n, n3) = checked_lengths(lmax)?;
-    let out = prefix_mut(out, n)?;
-    let grad = prefix_mut(grad, n3)?;
+    let (n, out, grad) = outputs(lmax, out, grad)?;
     if !dir.iter().all(|c| c.is_finite()) {
         return Err(Error::NonFinite);
     }

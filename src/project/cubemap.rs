@@ -48,7 +48,14 @@ fn texel_solid_angle(u0: f64, u1: f64, v0: f64, v1: f64) -> f64 {
 /// # Errors
 /// As [`equirect`](super::equirect()): [`Error::BadImage`] for a zero size or channel count;
 /// [`Error::BufferTooSmall`] for short `faces` (`6 size^2 channels`) or `out`;
-/// [`Error::NonFinite`] for a NaN or infinite texel. Nothing is written on error.
+/// [`Error::NonFinite`] for a NaN or infinite texel; [`Error::Overflow`] when finite texels
+/// give a coefficient beyond the type's range: when `max |texel| sqrt(4 pi (2 lmax + 1))`
+/// exceeds half the largest finite value (about 1e307 in f64 and 2e37 in f32 at lmax 2),
+/// the texels are swept once more per window of 64 outputs without writing, and the error
+/// is returned when the terms of some output sum in magnitude beyond half the largest finite
+/// value (a coefficient that fits only by cancellation included); also, in f64, when
+/// `32 max |texel| sqrt((2 lmax + 1)/(4 pi))` exceeds half the largest double (an orbit's
+/// folded sums could overflow). Nothing is written on error.
 ///
 /// ```
 /// let faces = [2.0f32; 6 * 4 * 4];
@@ -63,6 +70,19 @@ pub fn cubemap<T: Real>(
     channels: usize,
     out: &mut [T],
 ) -> Result<(), Error> {
+    let (_, outputs) = cubemap_geometry(lmax, size, faces, channels)?;
+    prefix_mut(out, outputs)?;
+    cubemap_into(lmax, size, faces, channels, |k| prefix_mut(out, k))
+}
+
+/// The checks of [`cubemap`] before the output's: the faces (checked for count, not yet
+/// for finiteness) and the output count.
+fn cubemap_geometry<T>(
+    lmax: usize,
+    size: usize,
+    faces: &[T],
+    channels: usize,
+) -> Result<(&[T], usize), Error> {
     let n = checked_count(lmax)?;
     if size == 0 || channels == 0 {
         return Err(Error::BadImage);
@@ -73,21 +93,46 @@ pub fn cubemap<T: Real>(
         .and_then(|p| p.checked_mul(channels))
         .ok_or(Error::BadImage)?;
     let outputs = n.checked_mul(channels).ok_or(Error::LmaxTooLarge)?;
-    let faces = prefix(faces, count)?;
-    let out = prefix_mut(out, outputs)?;
+    Ok((prefix(faces, count)?, outputs))
+}
+
+/// [`cubemap`] with the output obtained only once the projection is known to succeed:
+/// `out(channels * (lmax+1)^2)` is called once, after every texel was checked finite and
+/// every output known to stay in range, and its slice is written in full. This is how the
+/// C ABI keeps a caller's buffer untouched on error.
+///
+/// # Errors
+/// As [`cubemap`], and whatever `out` returns.
+#[doc(hidden)]
+pub fn cubemap_into<'a, T: Real>(
+    lmax: usize,
+    size: usize,
+    faces: &[T],
+    channels: usize,
+    out: impl FnOnce(usize) -> Result<&'a mut [T], Error>,
+) -> Result<(), Error> {
+    let (faces, outputs) = cubemap_geometry(lmax, size, faces, channels)?;
     if !faces.iter().all(|p| p.is_finite()) {
         return Err(Error::NonFinite);
     }
-    sink::run(
-        lmax,
+    let mut orbits = Orbits {
+        faces,
+        size,
         channels,
-        out,
-        &mut Orbits {
-            faces,
-            size,
-            channels,
-        },
-    );
+    };
+    // An orbit's folded sums reach 16 max |texel|, times a pair of basis values; the solid
+    // angles sum to 4 pi, so with max |Y| this bounds every output's terms.
+    let big = crate::range::max_abs(faces);
+    let y = crate::range::basis_bound(lmax);
+    if !crate::range::fits::<f64>(32.0 * big * y) {
+        return Err(Error::Overflow);
+    }
+    let bound = big * 4.0 * core::f64::consts::PI * y;
+    if !crate::range::fits::<T>(bound) && !sink::in_range::<T>(lmax, channels, &mut orbits) {
+        return Err(Error::Overflow);
+    }
+    let out = prefix_mut(out(outputs)?, outputs)?;
+    sink::run(lmax, channels, out, &mut orbits);
     Ok(())
 }
 

@@ -37,7 +37,13 @@ use crate::real::Real;
 /// count, or a pixel count that overflows; [`Error::BufferTooSmall`] when `pixels` holds
 /// fewer than `width * height * channels` values or `out` fewer than
 /// `channels * (lmax+1)^2`; [`Error::NonFinite`] for a NaN or infinite pixel;
-/// [`Error::LmaxTooLarge`].
+/// [`Error::LmaxTooLarge`]; [`Error::Overflow`] when finite pixels give a coefficient beyond
+/// the type's range: when `max |pixel| sqrt(4 pi (2 lmax + 1))` exceeds half the largest
+/// finite value, the image is swept once more per window of 64 outputs without writing, and
+/// the error is returned when the terms of some output sum in magnitude beyond half the
+/// largest finite value (a coefficient that fits only by cancellation included); also, in
+/// f64, when `2 width max |pixel|` exceeds half the largest double (a row's sums could
+/// overflow).
 ///
 /// ```
 /// // A constant image of value 1: only L_00 = sqrt(4 pi) survives.
@@ -92,8 +98,8 @@ fn equirect_geometry<T>(
 
 /// [`equirect`] with the output obtained only once the projection is known to
 /// succeed: `out(channels * (lmax+1)^2)` is called once, after every pixel was checked
-/// finite, and its slice is written in full. This is how the C ABI keeps a caller's buffer
-/// untouched on error without a separate pass over the pixels.
+/// finite and every output known to stay in range, and its slice is written in full. This
+/// is how the C ABI keeps a caller's buffer untouched on error.
 ///
 /// # Errors
 /// As [`equirect`], and whatever `out` returns.
@@ -110,13 +116,23 @@ pub fn equirect_into<'a, T: Real>(
     if !pixels.iter().all(|p| p.is_finite()) {
         return Err(Error::NonFinite);
     }
-    let out = prefix_mut(out(outputs)?, outputs)?;
     let mut image = rows::Image {
         pixels,
         width,
         height,
         channels,
     };
+    // A row's Fourier sums reach width max |pixel|, a pair of rows' sum and difference
+    // twice; the solid angles sum to 4 pi, so with max |Y| this bounds every output's terms.
+    let big = crate::range::max_abs(pixels);
+    if !crate::range::fits::<f64>(2.0 * width as f64 * big) {
+        return Err(Error::Overflow);
+    }
+    let bound = big * 4.0 * core::f64::consts::PI * crate::range::basis_bound(lmax);
+    if !crate::range::fits::<T>(bound) && !sink::in_range::<T>(lmax, channels, &mut image) {
+        return Err(Error::Overflow);
+    }
+    let out = prefix_mut(out(outputs)?, outputs)?;
     sink::run(lmax, channels, out, &mut image);
     Ok(())
 }

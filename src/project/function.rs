@@ -29,7 +29,14 @@ use crate::trig;
 /// [`Error::Callback`] when `f` returns NaN or infinity (every value is checked before
 /// anything is written; a non-deterministic `f` failing on a later call leaves `out` partly
 /// written), [`Error::BufferTooSmall`], [`Error::LmaxTooLarge`], [`Error::Domain`] for
-/// `nodes` of 0 or above 2^24.
+/// `nodes` of 0 or above 2^24, [`Error::Overflow`] when finite values of `f` give a
+/// coefficient beyond the type's range, checked before anything is written: when the bound
+/// `sum |w f| sqrt((2 lmax + 1)/(4 pi))` exceeds half the largest finite value, the rings
+/// are swept once more per window of 64 outputs without writing (calling `f` again; it must
+/// return the same values), and the error is returned when the terms of some output sum in
+/// magnitude beyond half the largest finite value; also, in f64, when `4 nodes max |f|`
+/// exceeds half the largest double (a ring's sums could overflow). An `f` that changes its
+/// values after the check may leave `out` partly written, with this error.
 ///
 /// ```
 /// // f(w) = z is sqrt(4 pi / 3) Y_{1,0}.
@@ -61,32 +68,59 @@ pub fn function_into<'a, T: Real>(
     if nodes == 0 || nodes > (1 << 24) {
         return Err(Error::Domain);
     }
-    // Every value checked before anything is written.
+    // Every value checked before anything is written; sum |w f| (which with max |Y| bounds
+    // the terms of every output) and max |f| (which bounds the rings' sums) on the way.
     let mut bad = false;
+    let (mut total, mut big) = (0.0f64, 0.0f64);
+    let dphi = core::f64::consts::PI / nodes as f64;
     for i in 0..nodes {
-        let Some((z, _)) = crate::quadrature::gauss_legendre(nodes, i) else {
+        let Some((z, wz)) = crate::quadrature::gauss_legendre(nodes, i) else {
             continue;
         };
         let s = libm::sqrt((1.0 - z) * (1.0 + z));
         ring_points(nodes, z, s, |_, dirs| {
             for d in dirs.into_iter().flatten() {
-                bad |= !f(d.map(T::from_f64)).is_finite();
+                let v = f(d.map(T::from_f64));
+                bad |= !v.is_finite();
+                let a = v.to_f64().abs();
+                total += wz * dphi * a;
+                big = big.max(a);
             }
         });
         if bad {
             return Err(Error::Callback);
         }
     }
-    let out = prefix_mut(out(n)?, n)?;
     let mut rings = Rings {
         f,
         nodes,
         bad: false,
     };
-    sink::run(lmax, 1, out, &mut rings);
-    // A callback that was finite at every point the first time but not the next.
+    // A ring's Fourier sums reach 2 nodes max |f|, its two halves' sum and difference twice.
+    if !crate::range::fits::<f64>(4.0 * nodes as f64 * big) {
+        return Err(Error::Overflow);
+    }
+    if !crate::range::fits::<T>(total * crate::range::basis_bound(lmax))
+        && !sink::in_range::<T>(lmax, 1, &mut rings)
+    {
+        return Err(if rings.bad {
+            Error::Callback
+        } else {
+            Error::Overflow
+        });
+    }
+    // A callback that changed its values between the check and now.
     if rings.bad {
         return Err(Error::Callback);
+    }
+    let out = prefix_mut(out(n)?, n)?;
+    sink::run(lmax, 1, out, &mut rings);
+    // A callback that was finite at every point the first time but not the next (or grew).
+    if rings.bad {
+        return Err(Error::Callback);
+    }
+    if !out.iter().all(|v| v.is_finite()) {
+        return Err(Error::Overflow);
     }
     Ok(())
 }
@@ -180,7 +214,9 @@ fn ring_sums<T: Real>(
     // e^(i pi n / nodes), the turns reduced exactly in integers first.
     let turn = |n: u64| {
         let w = nodes as u64;
-        trig::sincos(core::f64::consts::PI * (n % (2 * w)) as f64 / w as f64)
+        // nodes >= 1; checked_rem keeps the division-by-zero panic path out of the C ABI.
+        let n = n.checked_rem(2 * w).unwrap_or(0);
+        trig::sincos(core::f64::consts::PI * n as f64 / w as f64)
     };
     let (sm0, cm0) = turn(m0 as u64);
     let mut sums = [[0.0f64; 2]; ORDERS];

@@ -10,12 +10,12 @@
 //!   mergeable across threads).
 
 pub(crate) mod accumulate;
-mod cubemap;
+pub(crate) mod cubemap;
 pub(crate) mod equirect;
 pub(crate) mod function;
 pub(crate) mod ring;
 mod rows;
-mod samples;
+pub(crate) mod samples;
 mod sink;
 mod texels;
 
@@ -26,11 +26,11 @@ pub use function::function;
 pub use samples::samples;
 
 #[cfg(test)]
-#[cfg(test)]
 mod tests {
     use super::equirect::EquirectTexels;
     use super::texels::accumulate_texels;
     use super::*;
+    use crate::error::Error;
 
     /// Pixels in [-1, 1) from a fixed LCG (no external RNG in unit tests).
     fn pixels(count: usize, seed: u64) -> [f64; 4096] {
@@ -196,5 +196,131 @@ mod tests {
         }
         extern crate std;
         std::println!("worst orbit/per-texel difference: {worst:e} of the scale");
+    }
+
+    /// Beyond the a-priori bound the projections check every output's terms without
+    /// writing: one huge pixel (texel, sample, callback value) among moderate ones still
+    /// projects, equal to the f64 projection of the same input rounded to f32; terms whose
+    /// magnitudes sum beyond half of f32::MAX give Overflow with the output untouched, also
+    /// when they cancel.
+    #[test]
+    fn huge_inputs_are_checked_before_writing() {
+        let (lmax, w, h) = (8usize, 16usize, 8usize);
+        let n = (lmax + 1) * (lmax + 1);
+        let mut px = [0.5f32; 16 * 8];
+        px[3 * w + 5] = 3e37;
+        // The bound max |pixel| sqrt(4 pi (2 lmax + 1)) is beyond f32::MAX / 2.
+        assert!(3e37 * libm::sqrt(4.0 * core::f64::consts::PI * 17.0) > 0.5 * f32::MAX as f64);
+        let px64 = px.map(|v| v as f64);
+        let mut got = [f32::NAN; 81];
+        let mut want = [0.0f64; 81];
+        equirect(lmax, w, h, &px, 1, &mut got).unwrap();
+        equirect(lmax, w, h, &px64, 1, &mut want).unwrap();
+        for (g, r) in got.iter().zip(&want) {
+            assert!(((*g as f64) - r).abs() <= 1e-6 * 3e37, "{g} vs {r}");
+        }
+        // Cube map and samples alike.
+        let mut faces = [0.25f32; 6 * 4 * 4];
+        faces[2 * 16 + 7] = -3e37;
+        let faces64 = faces.map(|v| v as f64);
+        let mut want = [0.0f64; 81];
+        cubemap(lmax, 4, &faces, 1, &mut got).unwrap();
+        cubemap(lmax, 4, &faces64, 1, &mut want).unwrap();
+        for (g, r) in got.iter().zip(&want) {
+            assert!(((*g as f64) - r).abs() <= 1e-6 * 3e37, "{g} vs {r}");
+        }
+        let dirs = [
+            [1.0f32, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, -1.0],
+            [0.6, 0.0, 0.8],
+        ];
+        let values = [3e38f32, -3e38, 3e38, 2.0];
+        let weights = [0.2f32, 0.2, 0.2, 1.0];
+        let dirs64 = dirs.map(|d| d.map(|c| c as f64));
+        let (values64, weights64) = (values.map(|v| v as f64), weights.map(|v| v as f64));
+        // The bound fails, each output's terms (from the basis, not the projection) fit.
+        let total: f64 = values64
+            .iter()
+            .zip(&weights64)
+            .map(|(v, w)| (v * w).abs())
+            .sum();
+        assert!(total * libm::sqrt(17.0 / (4.0 * core::f64::consts::PI)) > 0.5 * f32::MAX as f64);
+        let mut terms = [0.0f64; 81];
+        for ((d, v), w) in dirs64.iter().zip(&values64).zip(&weights64) {
+            let mut y = [0.0f64; 81];
+            crate::basis::eval(lmax, *d, &mut y).unwrap();
+            for (t, yk) in terms.iter_mut().zip(&y) {
+                *t += (v * w * yk).abs();
+            }
+        }
+        assert!(terms.iter().all(|&t| t <= 0.5 * f32::MAX as f64));
+        samples(lmax, &dirs, &values, &weights, &mut got).unwrap();
+        samples(lmax, &dirs64, &values64, &weights64, &mut want).unwrap();
+        for (g, r) in got.iter().zip(&want) {
+            assert!(((*g as f64) - r).abs() <= 1e-6 * 6e37, "{g} vs {r}");
+        }
+        // Too large: every output untouched.
+        let big = [1e38f32; 16 * 8];
+        let mut out = [7.0f32; 81];
+        assert_eq!(
+            equirect(lmax, w, h, &big, 1, &mut out),
+            Err(Error::Overflow)
+        );
+        assert_eq!(out, [7.0; 81]);
+        // Columns of alternating sign cancel in every order-0 output, but their terms do not
+        // fit: Overflow too (documented).
+        let mut alt = [0.0f32; 16 * 8];
+        for (i, p) in alt.iter_mut().enumerate() {
+            *p = if i % 2 == 0 { 1e38 } else { -1e38 };
+        }
+        assert_eq!(
+            equirect(lmax, w, h, &alt, 1, &mut out),
+            Err(Error::Overflow)
+        );
+        assert_eq!(out, [7.0; 81]);
+        let faces = [-1e38f32; 6 * 4 * 4];
+        assert_eq!(cubemap(lmax, 4, &faces, 1, &mut out), Err(Error::Overflow));
+        assert_eq!(out, [7.0; 81]);
+        let values = [3e38f32, 1.0, 1.0, 1.0];
+        assert_eq!(
+            samples(lmax, &dirs, &values, &[1.0; 4], &mut out),
+            Err(Error::Overflow)
+        );
+        assert_eq!(out, [7.0; 81]);
+        // A callback huge on the ring nearest +z only projects (f32 against f64; the bound
+        // fails from lmax 22 on), huge everywhere does not.
+        let (lf, nf) = (24usize, 625usize);
+        let ring = |z: f32| z > 0.98;
+        let pole = |d: [f32; 3]| if ring(d[2]) { 3e38f32 } else { d[0] };
+        let pole64 = |d: [f64; 3]| {
+            if ring(d[2] as f32) {
+                3e38f64
+            } else {
+                d[0] as f32 as f64
+            }
+        };
+        let mut got = [f32::NAN; 625];
+        let mut want = [0.0f64; 625];
+        function(lf, 12, pole, &mut got).unwrap();
+        function(lf, 12, pole64, &mut want).unwrap();
+        for (g, r) in got.iter().zip(&want) {
+            assert!(((*g as f64) - r).abs() <= 1e-6 * 3e38, "{g} vs {r}");
+        }
+        let mut out = [7.0f32; 625];
+        assert_eq!(
+            function(lf, 12, |_: [f32; 3]| 1e38f32, &mut out[..nf]),
+            Err(Error::Overflow)
+        );
+        assert_eq!(out, [7.0; 625]);
+        let _ = n;
+        // f64: a row's sums that could overflow are an error before anything is written.
+        let mut out = [7.0f64; 81];
+        let rows = [f64::MAX / 4.0; 16 * 8];
+        assert_eq!(
+            equirect(lmax, w, h, &rows, 1, &mut out),
+            Err(Error::Overflow)
+        );
+        assert_eq!(out, [7.0; 81]);
     }
 }

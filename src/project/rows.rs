@@ -60,7 +60,8 @@ impl Order {
         // e^(2 pi i n / width), the turns reduced exactly in integers first.
         let w = width.max(1);
         let turn = |n: u64| {
-            let (n, w) = (n % (2 * w as u64), w as u64);
+            // checked_rem: 2 w wraps to 0 for no real width, but keeps the panic path out.
+            let (n, w) = (n.checked_rem(2 * w as u64).unwrap_or(0), w as u64);
             trig::sincos(core::f64::consts::PI * n as f64 / w as f64)
         };
         let (mut cos, mut sin) = ([0.0; CHUNK], [0.0; CHUNK]);

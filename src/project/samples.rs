@@ -21,7 +21,12 @@ use crate::real::Real;
 /// # Errors
 /// Nothing is written on error. [`Error::BufferTooSmall`] when `values` or `weights` is
 /// shorter than `dirs`, or `out` than `(lmax+1)^2`; [`Error::NonFinite`] or
-/// [`Error::ZeroVector`] for an invalid sample.
+/// [`Error::ZeroVector`] for an invalid sample; [`Error::Overflow`] when finite samples give
+/// a coefficient beyond the type's range: when `sum |w_i v_i| sqrt((2 lmax + 1)/(4 pi))`
+/// exceeds half the largest finite value, the samples are visited once more per window of
+/// 64 outputs without writing, and the error is returned when the terms
+/// `|w_i v_i Y_k(dirs[i])|` of some output sum beyond half the largest finite value (a
+/// coefficient that fits only by cancellation of such terms included).
 ///
 /// ```
 /// let dirs = [[0.0f64, 0.0, 1.0], [0.0, 0.0, -1.0]];
@@ -37,25 +42,48 @@ pub fn samples<T: Real>(
     out: &mut [T],
 ) -> Result<(), Error> {
     let n = checked_count(lmax)?;
-    let out = prefix_mut(out, n)?;
+    prefix_mut(out, n)?;
+    samples_into(lmax, dirs, values, weights, |k| prefix_mut(out, k))
+}
+
+/// [`samples`] with the output obtained only once every check has passed:
+/// `out((lmax+1)^2)` is called once, then written in full. This is how the C ABI keeps a
+/// caller's buffer untouched on error.
+///
+/// # Errors
+/// As [`samples`], and whatever `out` returns.
+#[doc(hidden)]
+pub fn samples_into<'a, T: Real>(
+    lmax: usize,
+    dirs: &[[T; 3]],
+    values: &[T],
+    weights: &[T],
+    out: impl FnOnce(usize) -> Result<&'a mut [T], Error>,
+) -> Result<(), Error> {
+    let n = checked_count(lmax)?;
     let values = prefix(values, dirs.len())?;
     let weights = prefix(weights, dirs.len())?;
+    // sum_i |w_i v_i|, which with max |Y| bounds every term sum of every output.
+    let mut total = 0.0f64;
     for ((&d, &v), &w) in dirs.iter().zip(values).zip(weights) {
         normalize(d)?;
         if !v.is_finite() || !w.is_finite() {
             return Err(Error::NonFinite);
         }
+        total += (w.to_f64() * v.to_f64()).abs();
     }
-    sink::run(
-        lmax,
-        1,
-        out,
-        &mut Samples {
-            dirs,
-            values,
-            weights,
-        },
-    );
+    let mut samples = Samples {
+        dirs,
+        values,
+        weights,
+    };
+    if !crate::range::fits::<T>(total * crate::range::basis_bound(lmax))
+        && !sink::in_range::<T>(lmax, 1, &mut samples)
+    {
+        return Err(Error::Overflow);
+    }
+    let out = prefix_mut(out(n)?, n)?;
+    sink::run(lmax, 1, out, &mut samples);
     Ok(())
 }
 

@@ -325,6 +325,92 @@ pub(super) fn run<T: Real>(
     }
 }
 
+/// Whether [`run`] keeps every output of `channels` channels of bands `0..=lmax` in `T`'s
+/// range: for each output, the magnitudes of the terms `producer` adds to it sum to at most
+/// half the largest finite `T`, so no partial sum (in its slot, as a pair of f32 or on the
+/// stack) and no result can leave the range, whatever the order of the sums. Nothing is
+/// written: the producer runs once per window of [`STACK`] outputs of one channel (a few
+/// orders at a time, or part of one order), about `channels (lmax+1)^2 / STACK + 2 lmax`
+/// runs, each for its orders only.
+pub(super) fn in_range<T: Real>(
+    lmax: usize,
+    channels: usize,
+    producer: &mut impl Produce<T>,
+) -> bool {
+    let limit = 0.5 * crate::range::max::<T>();
+    for c in 0..channels {
+        let mut a = 0;
+        while a <= lmax {
+            // The most orders from a whose outputs fit one window, at least one.
+            let mut b = a + 1;
+            while b <= lmax && order_count(lmax, a, b + 1) <= STACK {
+                b += 1;
+            }
+            let block = Block {
+                c0: c,
+                c1: c + 1,
+                a,
+                b,
+            };
+            let len = block_len(lmax, block);
+            let mut from = 0;
+            while from < len {
+                let mut sink = Magnitudes {
+                    acc: [0.0; STACK],
+                    i: 0,
+                    from,
+                };
+                producer.produce(lmax, block, &mut sink);
+                // NaN (a term that was not finite) fails too.
+                if !sink.acc.iter().all(|&m| m <= limit) {
+                    return false;
+                }
+                from += STACK;
+            }
+            a = b;
+        }
+    }
+    true
+}
+
+/// The sums of the magnitudes of the terms of outputs `from..from + STACK` of a pass (in
+/// the canonical order), for [`in_range`]; the pass's other outputs are counted, not kept.
+/// In order: the terms one by one, never a group's sum, which could hide a large term.
+struct Magnitudes {
+    acc: [f64; STACK],
+    i: usize,
+    from: usize,
+}
+
+impl Sink for Magnitudes {
+    const IN_ORDER: bool = true;
+    #[inline(always)]
+    fn add(&mut self, _: usize, x: f64) {
+        if let Some(a) = self
+            .i
+            .checked_sub(self.from)
+            .and_then(|j| self.acc.get_mut(j))
+        {
+            *a += x.abs();
+        }
+        self.i += 1;
+    }
+    #[inline(always)]
+    fn mark(&self) -> Mark {
+        Mark::Index(self.i)
+    }
+    #[inline(always)]
+    fn seek(&mut self, mark: Mark) {
+        if let Mark::Index(j) = mark {
+            self.i = j;
+        }
+    }
+    #[inline(always)]
+    fn begin(&mut self) {
+        self.i = 0;
+    }
+}
+
 /// f64 outputs, each summed in its own slot.
 pub(super) struct Direct<'a, T>(&'a mut [T]);
 

@@ -325,9 +325,13 @@ impl Best {
         if let Some(b) = self.pts.get_mut(slot) {
             *b = (p, v);
         }
-        for j in (1..=slot.min(CANDIDATES - 1)).rev() {
-            if self.pts[j].1 < self.pts[j - 1].1 {
-                self.pts.swap(j, j - 1);
+        // Bubbled up through pairs taken by `get_mut` (no indexing: no panic path in the
+        // C ABI).
+        for j in (1..=slot).rev() {
+            if let Some([a, b]) = self.pts.get_mut(j - 1..=j) {
+                if b.1 < a.1 {
+                    core::mem::swap(a, b);
+                }
             }
         }
     }
@@ -423,7 +427,7 @@ pub(crate) fn search(lmax: usize, c: impl Fn(usize, usize) -> f64) -> Minima {
     let lmax = lmax.min(EXTREMUM_LMAX);
     let (nt, np) = grid(lmax);
     let spacing = core::f64::consts::PI / nt as f64;
-    let near = libm::cos(2.0 * spacing);
+    let near = trig::cos(2.0 * spacing);
     let (dt, dp) = (spacing, 2.0 * core::f64::consts::PI / np as f64);
     // G, the meridian bound, and a rounding allowance.
     let (g2, scale) = bounds(lmax, &c);
@@ -431,7 +435,8 @@ pub(crate) fn search(lmax: usize, c: impl Fn(usize, usize) -> f64) -> Minima {
     let margin = |ra: f64, rb: f64| (g2 * dt * dt + ra.max(rb) * dp * dp) / 8.0;
     let dir = |j: usize, i: usize| {
         let (s, z) = trig::sincos(dt * (j as f64 + 0.5));
-        let (sp, cp) = trig::sincos(dp * (i % np) as f64);
+        // np >= 1; checked_rem keeps the division-by-zero panic path out of the C ABI.
+        let (sp, cp) = trig::sincos(dp * i.checked_rem(np).unwrap_or(0) as f64);
         [s * cp, s * sp, z]
     };
     // One sweep of the grid: the best points by value, and the cells whose lower bound is
@@ -466,7 +471,8 @@ pub(crate) fn search(lmax: usize, c: impl Fn(usize, usize) -> f64) -> Minima {
                              ib: usize,
                              m: f64| {
                 let value = |v: &[f32; NP_MAX], i: usize| {
-                    v.get(i % np).map_or(f64::NEG_INFINITY, |&x| x as f64)
+                    v.get(i.checked_rem(np).unwrap_or(0))
+                        .map_or(f64::NEG_INFINITY, |&x| x as f64)
                 };
                 let corners = [
                     (value(a, ia), ja, ia),

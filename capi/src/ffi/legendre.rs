@@ -1,4 +1,4 @@
-//! Associated Legendre functions and the complex spherical harmonics (`spharm::legendre::plm`).
+//! Associated Legendre functions and the complex spherical harmonics (`spharm::legendre`).
 //!
 //! Exports `spharm_legendre_*` (P_l^m, with the Condon-Shortley phase),
 //! `spharm_legendre_norm_*` (the fully normalized N_l^m) and `spharm_complex_*` (Y_l^m of

@@ -1518,7 +1518,7 @@ fn project_fn_passes<T: Ffi>() {
     if core::mem::size_of::<T>() == 8 {
         assert_eq!(ctx.calls, 2 * per_pass);
     } else {
-        assert!(ctx.calls % per_pass == 0 && ctx.calls > 2 * per_pass);
+        assert!(ctx.calls.is_multiple_of(per_pass) && ctx.calls > 2 * per_pass);
     }
     assert!(finite(a[0].data()));
 }
@@ -2355,6 +2355,7 @@ macro_rules! ffi_ext {
         }
     };
 }
+mod finite;
 mod formats;
 mod overlap;
 mod reconstruct;
