@@ -1094,7 +1094,7 @@ static void projection_errors(void)
     ERR(SPHARM_ERR_CALLBACK, spharm_project_fn_f64(2, 4, f_nan, NULL, od, 9));
     ERR(SPHARM_ERR_CALLBACK, spharm_project_fn_f64(2, 4, f_inf, NULL, od, 9));
     ERR(SPHARM_ERR_CALLBACK, spharm_project_fn_f64(2, 4, f_neg_inf_upper, NULL, od, 9));
-    /* lmax 15 (256 outputs): the first pass covers every output, so out is untouched. */
+    /* lmax 15: every value is checked before anything is written, so out is untouched. */
     ERR(SPHARM_ERR_CALLBACK, spharm_project_fn_f64(15, 9, f_neg_inf_upper, NULL, od, 256));
 
     check_context("spharm_project_fn_f32");

@@ -78,6 +78,7 @@ mod index;
 mod kernels;
 mod range;
 mod real;
+mod trig;
 
 pub mod basis;
 pub mod coeffs;

@@ -641,14 +641,11 @@ proptest! {
         dirs in prop::collection::vec(any_dir(), 0..=4), weights in any_buf(),
     ) {
         let mut o = out.clone();
-        let mut calls = 0usize;
+        // A callback that returns garbage in part of the sphere, the same at every call (one
+        // that changes its answers between calls may leave out partly written, documented).
         let r = spharm::project::function(lmax, nodes, |d| {
-            calls += 1;
-            // A callback that returns garbage now and then.
-            if calls % 7 == 3 { value } else { d[2] }
+            if d[0] > 0.3 { value } else { d[2] }
         }, &mut o);
-        // out is untouched on error when the error comes from the first pass, which covers
-        // every output for lmax <= 15 (the callback's garbage shows there first).
         prop_assert!(untouched_on_err(&r, &[&out], &[&o]));
         if r.is_ok() && value.abs() <= 1e300 {
             prop_assert!(all_finite(&o[..count(lmax)]));

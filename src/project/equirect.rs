@@ -6,7 +6,7 @@
 //! rounding) and a constant image projects exactly; sums are accumulated in f64.
 
 use super::rows;
-use super::texels::{ACCUMULATORS, fit};
+use super::sink;
 #[cfg(test)]
 use super::texels::{TexelSource, nonzero};
 use crate::error::{Error, prefix, prefix_mut};
@@ -19,25 +19,31 @@ use crate::real::Real;
 ///
 /// Computed by rows (the grid is separable): each row's Fourier sums
 /// `sum_i pixel_c(i) (cos m p_i, sin m p_i)`, `m = 0..=lmax`, are the only per-pixel work
-/// (about `lmax + 1` f64 multiply-adds per pixel and channel, half the columns folded onto
-/// the other half by the symmetry `p_{W-1-i} = -p_i`), then one basis evaluation per row
-/// combines them. Accumulates in f64 whatever `T` is, in stack accumulators of fixed size
-/// (256 values; about 4 KiB of stack in all, see `project/equirect.rs`), so outputs of more than 256 values
-/// (`channels * (lmax+1)^2`) take several passes over the image; each pass sweeps the image
-/// once per 3 orders `m`. Up to 256 outputs, the finiteness check rides on the row sums (no
-/// separate pass over the pixels). Accuracy: exact (to rounding) for the pixel-centre rule,
-/// equal to the pixel-by-pixel sum to about 2e-15 of `sum |pixel| * solid angle * max |Y_l|`;
-/// for a band-limited function the rule's error falls like `1/H^2`.
+/// (about `lmax + 1` f64 multiply-adds per pixel and channel, four columns folded into one
+/// by the symmetries `p -> -p` and `p -> p + pi` when the width is divisible by 4, two
+/// otherwise), then one Legendre column per order and pair of mirror rows spreads them over
+/// the bands. Sums are accumulated in f64 whatever `T` is, in `out` itself: f64 outputs in
+/// their own slots in one sweep of the image (rows in tiles of 16, the orders 4 at a time),
+/// f32 outputs as pairs of f32 (about 48 significant bits) in a few sweeps
+/// (`project::sink`). Cost: `O(W H channels lmax + H channels lmax^2)` (measured on a shared
+/// x86-64 machine under load, 1024 x 512 x 3: 9 ms at `lmax = 8`; at `lmax = 64` 55 ms in
+/// f64 and 75 ms in f32). Every pixel is checked finite first. Accuracy: exact (to rounding)
+/// for the pixel-centre rule, equal to the pixel-by-pixel sum to about 2e-15 of
+/// `sum |pixel| * solid angle * max |Y_l|`; for a band-limited function the rule's error
+/// falls like `1/H^2`.
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::BadImage`] for a zero width, height or channel
 /// count, or a pixel count that overflows; [`Error::BufferTooSmall`] when `pixels` holds
 /// fewer than `width * height * channels` values or `out` fewer than
 /// `channels * (lmax+1)^2`; [`Error::NonFinite`] for a NaN or infinite pixel;
-/// [`Error::LmaxTooLarge`]; [`Error::Overflow`] when finite pixels give a coefficient (or a
-/// row sum) beyond the type's range. Up to 256 outputs this is a check of the results;
-/// above, the passes run once more without writing when `max |pixel|` exceeds
-/// `MAX / (2 (width + sqrt(4 pi (2 lmax + 1))))`.
+/// [`Error::LmaxTooLarge`]; [`Error::Overflow`] when finite pixels give a coefficient beyond
+/// the type's range: when `max |pixel| sqrt(4 pi (2 lmax + 1))` exceeds half the largest
+/// finite value, the image is swept once more per window of 64 outputs without writing, and
+/// the error is returned when the terms of some output sum in magnitude beyond half the
+/// largest finite value (a coefficient that fits only by cancellation included); also, in
+/// f64, when `2 width max |pixel|` exceeds half the largest double (a row's sums could
+/// overflow).
 ///
 /// ```
 /// // A constant image of value 1: only L_00 = sqrt(4 pi) survives.
@@ -92,8 +98,8 @@ fn equirect_geometry<T>(
 
 /// [`equirect`] with the output obtained only once the projection is known to
 /// succeed: `out(channels * (lmax+1)^2)` is called once, after every pixel was checked
-/// finite, and its slice is written in full. This is how the C ABI keeps a caller's buffer
-/// untouched on error without a separate pass over the pixels.
+/// finite and every output known to stay in range, and its slice is written in full. This
+/// is how the C ABI keeps a caller's buffer untouched on error.
 ///
 /// # Errors
 /// As [`equirect`], and whatever `out` returns.
@@ -107,61 +113,27 @@ pub fn equirect_into<'a, T: Real>(
     out: impl FnOnce(usize) -> Result<&'a mut [T], Error>,
 ) -> Result<(), Error> {
     let (pixels, outputs) = equirect_geometry(lmax, width, height, pixels, channels)?;
-    let image = rows::Image {
+    if !pixels.iter().all(|p| p.is_finite()) {
+        return Err(Error::NonFinite);
+    }
+    let mut image = rows::Image {
         pixels,
         width,
         height,
         channels,
     };
-    let all_finite = || pixels.iter().all(|p| p.is_finite());
-    if outputs <= ACCUMULATORS {
-        // One pass: the row sums see every pixel, so they check finiteness for free (an
-        // explicit look only when they are not finite, which overflow can also cause).
-        let mut acc = [0.0f64; ACCUMULATORS];
-        let acc = acc.get_mut(..outputs).unwrap_or(&mut []);
-        if !rows::accumulate(lmax, image, 0, acc) && !all_finite() {
-            return Err(Error::NonFinite);
-        }
-        if !fit::<T>(acc) {
-            return Err(Error::Overflow);
-        }
-        let out = prefix_mut(out(outputs)?, outputs)?;
-        for (o, a) in out.iter_mut().zip(acc.iter()) {
-            *o = T::from_f64(*a);
-        }
-        return Ok(());
+    // A row's Fourier sums reach width max |pixel|, a pair of rows' sum and difference
+    // twice; the solid angles sum to 4 pi, so with max |Y| this bounds every output's terms.
+    let big = crate::range::max_abs(pixels);
+    if !crate::range::fits::<f64>(2.0 * width as f64 * big) {
+        return Err(Error::Overflow);
     }
-    if !all_finite() {
-        return Err(Error::NonFinite);
-    }
-    // Every row sum is at most width * max |pixel|, every output and partial sum at most
-    // max |pixel| 4 pi max |Y| (the solid angles sum to 4 pi). Beyond what fits, the passes
-    // run once without writing, to check every result.
-    let bound = crate::range::max_abs(pixels)
-        * (width as f64 + 4.0 * core::f64::consts::PI * crate::range::basis_bound(lmax));
-    if !crate::range::fits::<T>(bound) {
-        let mut q0 = 0;
-        while q0 < outputs {
-            let mut acc = [0.0f64; ACCUMULATORS];
-            let acc = acc
-                .get_mut(..ACCUMULATORS.min(outputs - q0))
-                .unwrap_or(&mut []);
-            rows::accumulate(lmax, image, q0, acc);
-            if !fit::<T>(acc) {
-                return Err(Error::Overflow);
-            }
-            q0 += ACCUMULATORS;
-        }
+    let bound = big * 4.0 * core::f64::consts::PI * crate::range::basis_bound(lmax);
+    if !crate::range::fits::<T>(bound) && !sink::in_range::<T>(lmax, channels, &mut image) {
+        return Err(Error::Overflow);
     }
     let out = prefix_mut(out(outputs)?, outputs)?;
-    for (pass, chunk) in out.chunks_mut(ACCUMULATORS).enumerate() {
-        let mut acc = [0.0f64; ACCUMULATORS];
-        let acc = acc.get_mut(..chunk.len()).unwrap_or(&mut []);
-        rows::accumulate(lmax, image, pass * ACCUMULATORS, acc);
-        for (o, a) in chunk.iter_mut().zip(acc.iter()) {
-            *o = T::from_f64(*a);
-        }
-    }
+    sink::run(lmax, channels, out, &mut image);
     Ok(())
 }
 

@@ -14,30 +14,31 @@
 //! The basis enters once per row. This is the same pixel-centre rule with the same weights
 //! as the per-pixel sum, regrouped, so both agree to rounding.
 //!
-//! Two more savings: the azimuths are symmetric, `p_{W-1-i} = -p_i`, so a row is folded
-//! into `e_i = f(i) + f(W-1-i)` (for the cosines) and `d_i = f(i) - f(W-1-i)` (for the
-//! sines) and only the left half of the columns is visited; and `cos(m p_i)`, `sin(m p_i)`
-//! come from a table of `CHUNK` column offsets rotated to each chunk of columns, then by
-//! complex multiplication from one order to the next (no trigonometry per pixel, no error
-//! growth along the row beyond one rotation per chunk). Sums run in f64 lanes of
-//! [`LANES`] columns, which the compiler maps to SIMD registers at baseline SSE2.
+//! Two more savings: the azimuths are symmetric, `p_{W-1-i} = -p_i`, and for widths
+//! divisible by 4 half a turn on, `p + pi`, is a pixel too, so a row is folded into sums
+//! and differences of four columns (two for other even widths), per parity of `m`, and only
+//! the first quarter (half) of the columns is visited; and `cos(m p_i)`, `sin(m p_i)` come
+//! from a table of `CHUNK` column offsets rotated to each chunk of columns, then by complex
+//! multiplication from one order to the next (no trigonometry per pixel, no error growth
+//! along the row beyond one rotation per chunk). Each chunk is folded onto the stack, then
+//! each order's sums are dot products over it.
 //!
-//! Stack, whatever the image size or `lmax`: two order tables of `2 CHUNK + 4` f64 (576
-//! bytes), the lane sums of one sweep (`2 MB C LANES` f64, at most 384 bytes) and the
-//! kernel's spills: under 2 KiB for the sweep's frame on x86-64 (measured), besides the
-//! caller's 2 KiB of output accumulators.
+//! Rows are taken in mirror pairs (`t` and `pi - t`, one Legendre column per order for both,
+//! `project::ring`), in tiles of [`TILE`] pairs: a tile's rows are read once per sweep of
+//! [`MB`] orders (from cache on hosts) and the azimuth tables are computed once per tile and
+//! sweep. The sums go to a `project::sink` (the output buffer itself). Stack, whatever the
+//! image size or `lmax`: the tile's rings, two order tables, one folded chunk and the sums
+//! of two rows for `MB` orders and up to four channels.
 
+use super::ring::Ring;
+use super::sink::{Block, Produce, Sink};
 use crate::real::Real;
+use crate::trig;
 
-/// Columns per chunk of the azimuth table.
-pub(super) const CHUNK: usize = 16;
-/// f64 lanes per column sum: columns processed together (two f64 fill an SSE2 register).
-const LANES: usize = 2;
+/// Folded columns per chunk (and entries of the azimuth tables).
+pub(super) const CHUNK: usize = 8;
 /// Orders per sweep of the image: each sweep computes `MB` consecutive orders.
-const MB: usize = 3;
-
-/// `(cos, sin)` pairs in lanes.
-type Lanes = [f64; LANES];
+pub(super) const MB: usize = 4;
 
 /// `(a + i b)(c + i d)`, on pairs `(cos, sin)`.
 #[inline(always)]
@@ -56,17 +57,23 @@ struct Order {
 impl Order {
     /// The tables of order `m` for `width` columns of `dp = 2 pi / width`.
     fn new(m: usize, width: usize) -> Self {
-        let dp = 2.0 * core::f64::consts::PI / width as f64;
+        // e^(2 pi i n / width), the turns reduced exactly in integers first.
+        let w = width.max(1);
+        let turn = |n: u64| {
+            // checked_rem: 2 w wraps to 0 for no real width, but keeps the panic path out.
+            let (n, w) = (n.checked_rem(2 * w as u64).unwrap_or(0), w as u64);
+            trig::sincos(core::f64::consts::PI * n as f64 / w as f64)
+        };
         let (mut cos, mut sin) = ([0.0; CHUNK], [0.0; CHUNK]);
         let used = CHUNK.min(width / 2 + 1);
         for (r, (c, s)) in cos.iter_mut().zip(&mut sin).enumerate().take(used) {
-            (*s, *c) = libm::sincos((m * r) as f64 * dp);
+            (*s, *c) = turn(2 * m as u64 * r as u64);
         }
         let offset = [cos, sin];
         // m p_0 = m (-pi + dp/2): cos and sin of m dp/2 with the sign (-1)^m (exact).
-        let (s, c) = libm::sincos(m as f64 * 0.5 * dp);
+        let (s, c) = turn(m as u64);
         let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
-        let (ss, cs) = libm::sincos((m * CHUNK) as f64 * dp);
+        let (ss, cs) = turn(2 * (m * CHUNK) as u64);
         Order {
             offset,
             start: (sign * c, sign * s),
@@ -78,204 +85,115 @@ impl Order {
 /// The row sums of one sweep: `[cos, sin][order - m0][channel]`, lanes summed.
 pub(super) type RowSums<const C: usize> = [[[f64; C]; MB]; 2];
 
-/// The pixel value of column `k` of a group, channel `c` (`S == 0`: runtime `stride`,
-/// channel offset `c0`; otherwise `S` channels per pixel from channel 0).
+/// The value of channel `c0 + c` of pixel `col` of a row (`S == 0`: runtime `stride`;
+/// otherwise `S` channels per pixel and `c0 == 0`); zero past the end (never read).
 #[inline(always)]
-fn load<T: Real, const S: usize>(group: &[T], k: usize, c: usize, stride: usize, c0: usize) -> f64 {
+fn px<T: Real, const S: usize>(row: &[T], col: usize, c: usize, stride: usize, c0: usize) -> f64 {
     let i = if S == 0 {
-        k * stride + c0 + c
+        col * stride + c0 + c
     } else {
-        k * S + c
+        col * S + c
     };
-    group.get(i).map_or(0.0, |v| v.to_f64())
-}
-
-/// Adds one group of up to `LANES` column pairs to the lane sums: `lp` holds the left
-/// columns (ascending), `rp` their mirrors (`n` columns in memory order, so lane `k` pairs
-/// with `rp`'s column `n - 1 - k`); `at` is the phase of the chunk start for order 1 and
-/// order `m0`, `off` the offsets of these columns (`[cos 1, sin 1, cos m0, sin m0]`).
-/// Missing lanes (a short group) read as zero and add nothing.
-// Explicit lane indices are the point: the compiler turns each lane loop into SIMD.
-#[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
-#[inline(always)]
-fn add_group<T: Real, const C: usize, const S: usize, const Z: bool>(
-    lp: &[T],
-    rp: &[T],
-    n: usize,
-    stride: usize,
-    c0: usize,
-    at: [(f64, f64); 2],
-    off: [&[f64]; 4],
-    acc: &mut [[[Lanes; C]; MB]; 2],
-) {
-    let mut e = [[0.0f64; LANES]; C];
-    let mut d = [[0.0f64; LANES]; C];
-    let mut c1 = [0.0f64; LANES];
-    let mut s1 = [0.0f64; LANES];
-    let mut cm = [1.0f64; LANES];
-    let mut sm = [0.0f64; LANES];
-    let g = |t: &[f64], k: usize| t.get(k).copied().unwrap_or(0.0);
-    for k in 0..LANES {
-        for c in 0..C {
-            let a = load::<T, S>(lp, k, c, stride, c0);
-            let b = if k < n {
-                load::<T, S>(rp, n - 1 - k, c, stride, c0)
-            } else {
-                0.0
-            };
-            e[c][k] = a + b;
-            d[c][k] = a - b;
-        }
-        (c1[k], s1[k]) = rot(at[0], (g(off[0], k), g(off[1], k)));
-        if !Z {
-            (cm[k], sm[k]) = rot(at[1], (g(off[2], k), g(off[3], k)));
-        }
-    }
-    for mi in 0..MB {
-        let zero = Z && mi == 0;
-        for c in 0..C {
-            for k in 0..LANES {
-                if zero {
-                    acc[0][mi][c][k] += e[c][k];
-                } else {
-                    acc[0][mi][c][k] += e[c][k] * cm[k];
-                    acc[1][mi][c][k] += d[c][k] * sm[k];
-                }
-            }
-        }
-        if mi + 1 < MB {
-            for k in 0..LANES {
-                (cm[k], sm[k]) = if zero {
-                    (c1[k], s1[k])
-                } else {
-                    rot((cm[k], sm[k]), (c1[k], s1[k]))
-                };
-            }
-        }
-    }
+    row.get(i).map_or(0.0, |v| v.to_f64())
 }
 
 /// The folded Fourier sums of one row for orders `m0..m0 + MB` and `C` channels:
 /// `[cos, sin][m - m0][c]`.
 ///
 /// `row` holds `width` pixels of `stride` values (`S` instead when non-zero, reading
-/// channels `0..C`); with `S == 0` channels `c0..c0 + C` are read. `Z` says `m0 == 0`
-/// (order 0 needs no trigonometry and has no sine; `first` is then unused); `one` is the
-/// table of order 1, `first` of order `m0`.
+/// channels `0..C`); with `S == 0` channels `c0..c0 + C` are read. `one` is the table of
+/// order 1 and `first` of order `m0` (unused when `m0 == 0`). Widths divisible by 4 use
+/// the quarter fold (`Q`), others the half fold.
+///
+/// The columns are visited a chunk of [`CHUNK`] at a time: first the chunk is folded onto
+/// the stack (`e`, `d` per parity of `m` and channel), then each order's sums are dot
+/// products of the folded values with that order's `(cos, sin)` at the chunk's columns,
+/// stepped from order to order by complex multiplication. The stack holds the chunk, not
+/// the row, and the accumulators of one order at a time stay in registers.
+// Explicit order and lane indices are the point: the loops vectorize.
+#[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn row_sums<T: Real, const C: usize, const S: usize, const Z: bool>(
+fn row_sums<T: Real, const C: usize, const S: usize, const Q: bool>(
     row: &[T],
     width: usize,
     stride: usize,
     c0: usize,
-    one: &Order,
-    first: &Order,
+    (one, first, m0): (&Order, &Order, usize),
 ) -> RowSums<C> {
     let stride = if S == 0 { stride.max(1) } else { S };
-    let half = width / 2;
-    let left = row.get(..half * stride).unwrap_or(&[]);
-    let right = row
-        .get((width - half) * stride..width * stride)
-        .unwrap_or(&[]);
-    let mut acc = [[[[0.0f64; LANES]; C]; MB]; 2];
+    let (part, half) = if Q {
+        (width / 4, width / 2)
+    } else {
+        (width / 2, 0)
+    };
+    let mut acc = [[[0.0f64; C]; MB]; 2];
     let (mut at1, mut atm) = (one.start, first.start);
-    let tables = [
-        &one.offset[0],
-        &one.offset[1],
-        &first.offset[0],
-        &first.offset[1],
-    ];
-    // Sizes that cannot be zero, in a form the optimizer sees (no panic path).
-    let (chunk, group) = ((CHUNK * stride).max(1), (LANES * stride).max(1));
-    for (lc, rc) in left.chunks(chunk).zip(right.rchunks(chunk)) {
-        let at = [at1, atm];
-        let lg = lc.chunks_exact(group);
-        let rg = rc.rchunks_exact(group);
-        let (lrem, rrem) = (lg.remainder(), rg.remainder());
-        let mut offs = tables.map(|t| t.chunks_exact(LANES));
-        let mut r = 0;
-        for (lp, rp) in lg.zip(rg) {
-            let off = [0, 1, 2, 3].map(|i| offs[i].next().unwrap_or(&[]));
-            add_group::<T, C, S, Z>(lp, rp, LANES, stride, c0, at, off, &mut acc);
-            r += LANES;
-        }
-        // The chunk's last columns, one at a time (their mirrors lead `rrem`, reversed).
-        for (lp, rp) in lrem.chunks_exact(stride).zip(rrem.rchunks_exact(stride)) {
-            let off = tables.map(|t| t.get(r..r + 1).unwrap_or(&[]));
-            add_group::<T, C, S, Z>(lp, rp, 1, stride, c0, at, off, &mut acc);
-            r += 1;
-        }
-        at1 = rot(at1, one.step);
-        atm = rot(atm, first.step);
-    }
-    let mut sums = [[[0.0f64; C]; MB]; 2];
-    for (s, a) in sums.iter_mut().flatten().zip(acc.iter().flatten()) {
-        for (sc, ac) in s.iter_mut().zip(a) {
-            *sc = ac.iter().sum();
-        }
-    }
-    // The middle column of an odd width is at p = 0: cos(m p) = 1, sin(m p) = 0.
-    if width % 2 == 1 {
-        let mid = row.get(half * stride..).unwrap_or(&[]);
-        for s in sums[0].iter_mut() {
-            for (c, v) in s.iter_mut().enumerate() {
-                *v += load::<T, S>(mid, 0, c, stride, c0);
-            }
-        }
-    }
-    sums
-}
-
-/// Adds one row's share to the accumulators: `acc[q - q0] += w Nbar_l^m(cos t) sum` for
-/// every output `q = c n + k` in `q0..q0 + acc.len()` of an order `m` in the sweep
-/// (`m0..m0 + MB`), with `c = c_first + ` the channel's index in `sums`.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn add_row<const C: usize>(
-    l_hi: usize,
-    (st, ct): (f64, f64),
-    weight: f64,
-    sums: &RowSums<C>,
-    m0: usize,
-    c_first: usize,
-    n: usize,
-    q0: usize,
-    acc: &mut [f64],
-) {
-    let mut add = |l: usize, k: usize, y: f64| {
-        // y = Y_{l,m}(t, 0): Nbar_l^m for m >= 0 (zero for m < 0, which wraps past l).
-        let m = k.wrapping_sub(l * l + l);
-        if m > l || m < m0 || m - m0 >= MB {
-            return;
-        }
-        let (Some(sc), Some(ss)) = (sums[0].get(m - m0), sums[1].get(m - m0)) else {
-            return;
-        };
-        let wy = weight * y;
-        for (ci, (&vc, &vs)) in sc.iter().zip(ss).enumerate() {
-            let base = (c_first + ci) * n;
-            if let Some(a) = (base + k).checked_sub(q0).and_then(|q| acc.get_mut(q)) {
-                *a += wy * vc;
-            }
-            if m > 0 {
-                // Y_{l,-m} = Nbar_l^m sin(m p), at k - 2m.
-                if let Some(a) = (base + k - 2 * m)
-                    .checked_sub(q0)
-                    .and_then(|q| acc.get_mut(q))
-                {
-                    *a += wy * vs;
+    let mut g0 = 0;
+    while g0 < part {
+        let kn = CHUNK.min(part - g0);
+        // [parity of m][channel][column of the chunk]; with the half fold only parity 0.
+        let mut e = [[[0.0f64; CHUNK]; C]; 2];
+        let mut d = [[[0.0f64; CHUNK]; C]; 2];
+        for i in 0..kn {
+            let col = g0 + i;
+            for c in 0..C {
+                let a = px::<T, S>(row, col, c, stride, c0);
+                let b = px::<T, S>(row, width - 1 - col, c, stride, c0);
+                if Q {
+                    let h = px::<T, S>(row, half + col, c, stride, c0);
+                    let hm = px::<T, S>(row, half - 1 - col, c, stride, c0);
+                    let (ep, eh, dp, dh) = (a + b, h + hm, a - b, h - hm);
+                    e[0][c][i] = ep + eh;
+                    e[1][c][i] = ep - eh;
+                    d[0][c][i] = dp + dh;
+                    d[1][c][i] = dp - dh;
+                } else {
+                    e[0][c][i] = a + b;
+                    d[0][c][i] = a - b;
                 }
             }
         }
-    };
-    if l_hi <= 2 {
-        let y = crate::basis::eval_l2([st, 0.0, ct]);
-        for (k, &yk) in y.iter().enumerate().take((l_hi + 1) * (l_hi + 1)) {
-            add(k.isqrt(), k, yk);
+        // e^(i p) and e^(i m0 p) at the chunk's columns.
+        let (mut tc, mut ts) = ([1.0f64; CHUNK], [0.0f64; CHUNK]);
+        let (mut oc, mut os) = ([0.0f64; CHUNK], [0.0f64; CHUNK]);
+        for i in 0..CHUNK {
+            (oc[i], os[i]) = rot(at1, (one.offset[0][i], one.offset[1][i]));
+            if m0 > 0 {
+                (tc[i], ts[i]) = rot(atm, (first.offset[0][i], first.offset[1][i]));
+            }
         }
-    } else {
-        crate::basis::recurrence::real_basis_with(l_hi, [st, 0.0, ct], add);
+        for mi in 0..MB {
+            let par = if Q { (m0 + mi) % 2 } else { 0 };
+            let (ep, dp) = (&e[par], &d[par]);
+            for c in 0..C {
+                // Four partial sums: short dependency chains, two SIMD registers each.
+                let (mut sc, mut ss) = ([0.0f64; 4], [0.0f64; 4]);
+                for i in 0..CHUNK {
+                    sc[i % 4] += ep[c][i] * tc[i];
+                    ss[i % 4] += dp[c][i] * ts[i];
+                }
+                acc[0][mi][c] += (sc[0] + sc[1]) + (sc[2] + sc[3]);
+                acc[1][mi][c] += (ss[0] + ss[1]) + (ss[2] + ss[3]);
+            }
+            if mi + 1 < MB {
+                for i in 0..CHUNK {
+                    (tc[i], ts[i]) = rot((tc[i], ts[i]), (oc[i], os[i]));
+                }
+            }
+        }
+        at1 = rot(at1, one.step);
+        atm = rot(atm, first.step);
+        g0 += CHUNK;
     }
+    // The middle column of an odd width is at p = 0: cos(m p) = 1, sin(m p) = 0.
+    if width % 2 == 1 {
+        for s in acc[0].iter_mut() {
+            for (c, v) in s.iter_mut().enumerate() {
+                *v += px::<T, S>(row, width / 2, c, stride, c0);
+            }
+        }
+    }
+    acc
 }
 
 /// The image geometry one projection sweeps: pixels row-major, `stride` values a pixel.
@@ -287,21 +205,22 @@ pub(super) struct Image<'a, T> {
     pub channels: usize,
 }
 
-/// All sweeps over the image for `C` channels read from `c0` (stride `S`, or the image's
-/// channel count when `S == 0`), orders `0..=l_hi`, into outputs `q0..`. Returns false
-/// when a row's order-0 sum (every pixel of the row, once) is not finite.
+/// Row pairs per tile: the tile's rows are read once per sweep of orders (from cache on
+/// hosts), and the azimuth tables are computed once per tile and sweep.
+pub(super) const TILE: usize = 8;
+
+/// Adds the projection of `image` for orders `a..b` and `C` channels from `c0` (stride `S`,
+/// or the image's channel count when `S == 0`) to `sink`, in the canonical order.
 // Not inlined: one instantiation's frame is live at a time (bounded stack).
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
-fn sweeps<T: Real, const C: usize, const S: usize>(
+fn sweep<T: Real, const C: usize, const S: usize>(
+    lmax: usize,
     image: Image<'_, T>,
     c0: usize,
-    l_hi: usize,
-    n: usize,
-    one: &Order,
-    q0: usize,
-    acc: &mut [f64],
-) -> bool {
+    (a, b): (usize, usize),
+    sink: &mut impl Sink,
+) {
     let Image {
         pixels,
         width,
@@ -311,63 +230,94 @@ fn sweeps<T: Real, const C: usize, const S: usize>(
     let pi = core::f64::consts::PI;
     let dphi = 2.0 * pi / width as f64;
     let dtheta = pi / height as f64;
-    let sin_half = libm::sin(0.5 * dtheta);
+    let sin_half = trig::sin(0.5 * dtheta);
     let row_len = (width * channels).max(1);
-    let mut finite = true;
-    let mut m0 = 0;
-    while m0 <= l_hi {
-        let first = Order::new(m0.max(1), width);
-        for (j, row) in pixels.chunks_exact(row_len).enumerate() {
-            let theta = dtheta * (j as f64 + 0.5);
-            let (st, ct) = libm::sincos(theta);
+    let row = |j: usize| pixels.get(j * row_len..(j + 1) * row_len).unwrap_or(&[]);
+    let one = Order::new(1, width);
+    let pairs = height.div_ceil(2);
+    let mut start = 0;
+    while start < pairs {
+        let end = (start + TILE).min(pairs);
+        let mut rings = [Ring::new(0.0, 1.0, 0.0); TILE];
+        for (r, ring) in rings.iter_mut().enumerate().take(end - start) {
+            let theta = dtheta * ((start + r) as f64 + 0.5);
+            let (st, ct) = trig::sincos(theta);
             // cos t_j - cos t_{j+1} = 2 sin(t_centre) sin(dt/2), without cancellation.
-            let weight = dphi * 2.0 * st * sin_half;
-            let sums = if m0 == 0 {
-                let sums = row_sums::<T, C, S, true>(row, width, channels, c0, one, one);
-                finite &= sums[0][0].iter().all(|v| v.is_finite());
-                sums
-            } else {
-                row_sums::<T, C, S, false>(row, width, channels, c0, one, &first)
-            };
-            add_row(l_hi, (st, ct), weight, &sums, m0, c0, n, q0, acc);
+            *ring = Ring::new(ct, st, dphi * 2.0 * st * sin_half);
+            ring.advance_to(a);
         }
-        m0 += MB;
+        // The tile's rings start at the pass's first output.
+        sink.begin();
+        let mut m0 = a;
+        while m0 < b {
+            let first = Order::new(m0.max(1), width);
+            let block = sink.mark();
+            let mut next = block;
+            for (r, ring) in rings.iter_mut().enumerate().take(end - start) {
+                let (j, mirror) = (start + r, height - 1 - (start + r));
+                let sums = |j: usize| {
+                    let tables = (&one, &first, m0);
+                    if width % 4 == 0 {
+                        row_sums::<T, C, S, true>(row(j), width, channels, c0, tables)
+                    } else {
+                        row_sums::<T, C, S, false>(row(j), width, channels, c0, tables)
+                    }
+                };
+                let top = sums(j);
+                // The middle row of an odd height (z = 0) has no mirror: it is its own
+                // even part (its odd bands vanish there).
+                let bottom = if mirror != j {
+                    sums(mirror)
+                } else {
+                    [[[0.0; C]; MB]; 2]
+                };
+                sink.seek(block);
+                for mi in 0..MB.min(b - m0) {
+                    let mut even = [[0.0; 2]; C];
+                    let mut odd = [[0.0; 2]; C];
+                    for c in 0..C {
+                        for t in 0..2 {
+                            even[c][t] = top[t][mi][c] + bottom[t][mi][c];
+                            odd[c][t] = top[t][mi][c] - bottom[t][mi][c];
+                        }
+                    }
+                    ring.add(lmax, m0 + mi, &even, &odd, c0, sink);
+                }
+                next = sink.mark();
+            }
+            sink.seek(next);
+            m0 += MB;
+        }
+        start = end;
     }
-    finite
 }
 
-/// Accumulates the outputs `q0..q0 + acc.len()` (`q = c (lmax+1)^2 + k`) of the projection
-/// of `image` into `acc`, in f64. Returns false when the sum of some row of a channel is not
-/// finite: a NaN or infinite pixel among the channels these outputs cover (or, for f64
-/// pixels, a sum that overflows).
-pub(super) fn accumulate<T: Real>(
-    lmax: usize,
-    image: Image<'_, T>,
-    q0: usize,
-    acc: &mut [f64],
-) -> bool {
-    let n = ((lmax + 1) * (lmax + 1)).max(1);
-    let Some(q_last) = (q0 + acc.len()).checked_sub(1) else {
-        return true;
-    };
-    let (c_lo, c_hi) = (q0 / n, q_last / n);
-    let l_hi = if c_lo == c_hi {
-        (q_last % n).isqrt()
-    } else {
-        lmax
-    };
-    let one = Order::new(1, image.width);
-    let whole = c_lo == 0 && c_hi + 1 == image.channels;
-    match (whole, image.channels) {
-        (true, 1) => sweeps::<T, 1, 1>(image, 0, l_hi, n, &one, q0, acc),
-        (true, 3) => sweeps::<T, 3, 3>(image, 0, l_hi, n, &one, q0, acc),
-        (true, 4) => sweeps::<T, 4, 4>(image, 0, l_hi, n, &one, q0, acc),
-        _ => {
-            let mut finite = true;
-            for c in c_lo..=c_hi {
-                finite &= sweeps::<T, 1, 0>(image, c, l_hi, n, &one, q0, acc);
+impl<T: Real> Produce<T> for Image<'_, T> {
+    /// The projection of the image (every pixel finite, checked by the caller).
+    fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
+        let image = *self;
+        let Block { c0, c1, a, b } = block;
+        let whole = c0 == 0 && c1 == image.channels;
+        let orders = (a, b);
+        match (whole, image.channels) {
+            (true, 1) => sweep::<T, 1, 1>(lmax, image, 0, orders, sink),
+            (true, 3) => sweep::<T, 3, 3>(lmax, image, 0, orders, sink),
+            (true, 4) => sweep::<T, 4, 4>(lmax, image, 0, orders, sink),
+            _ => {
+                // Up to four channels at a time (a pass of pairs has at most four; direct
+                // sums do not depend on the order of the additions).
+                let mut c = c0;
+                while c < c1 {
+                    let take = (c1 - c).min(4);
+                    match take {
+                        1 => sweep::<T, 1, 0>(lmax, image, c, orders, sink),
+                        2 => sweep::<T, 2, 0>(lmax, image, c, orders, sink),
+                        3 => sweep::<T, 3, 0>(lmax, image, c, orders, sink),
+                        _ => sweep::<T, 4, 0>(lmax, image, c, orders, sink),
+                    }
+                    c += take;
+                }
             }
-            finite
         }
     }
 }

@@ -1,8 +1,8 @@
 //! Projection of weighted samples: `f_k = sum_i w_i f(w_i) Y_k(w_i)`, summed in f64.
 
-use super::texels::{ACCUMULATORS, fit};
+use super::sink::{self, Block, Produce, Sink};
+use super::texels::{LANES, basis_lanes, basis_orders, lane_ready};
 use crate::basis::normalize;
-use crate::basis::recurrence::real_basis_with;
 use crate::error::{Error, prefix, prefix_mut};
 use crate::index::checked_count;
 use crate::real::Real;
@@ -11,15 +11,22 @@ use crate::real::Real;
 /// accumulated in f64. For Monte-Carlo estimates with uniform directions pass
 /// `weights[i] = 4 pi / count`; with importance sampling, `1 / (count pdf_i)`.
 ///
-/// Cost: one basis evaluation per sample per pass (one pass per 256 outputs).
+/// Cost: one basis evaluation per sample, `O(count lmax^2)`, four samples at a time sharing
+/// the recurrence's coefficients, summed in `out` itself (f64, sample by sample: the
+/// streaming accumulator's sums bit for bit); f32 outputs are summed as pairs of f32 (about
+/// 48 bits) in a few passes over the samples, each evaluating the basis for a range of
+/// orders only (module `sink`). Measured on a shared x86-64 machine under load, 65536
+/// samples: 5 ms (f64) and 10 ms (f32) at `lmax = 8`; 0.4 s and 0.8 s at `lmax = 64`.
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::BufferTooSmall`] when `values` or `weights` is
 /// shorter than `dirs`, or `out` than `(lmax+1)^2`; [`Error::NonFinite`] or
 /// [`Error::ZeroVector`] for an invalid sample; [`Error::Overflow`] when finite samples give
-/// a coefficient beyond the type's range (checked by a first pass without writing, which
-/// runs only when `sum |w_i v_i| sqrt((2 lmax + 1)/(4 pi))` exceeds half the largest
-/// finite value).
+/// a coefficient beyond the type's range: when `sum |w_i v_i| sqrt((2 lmax + 1)/(4 pi))`
+/// exceeds half the largest finite value, the samples are visited once more per window of
+/// 64 outputs without writing, and the error is returned when the terms
+/// `|w_i v_i Y_k(dirs[i])|` of some output sum beyond half the largest finite value (a
+/// coefficient that fits only by cancellation of such terms included).
 ///
 /// ```
 /// let dirs = [[0.0f64, 0.0, 1.0], [0.0, 0.0, -1.0]];
@@ -56,7 +63,7 @@ pub fn samples_into<'a, T: Real>(
     let n = checked_count(lmax)?;
     let values = prefix(values, dirs.len())?;
     let weights = prefix(weights, dirs.len())?;
-    // sum_i |w_i v_i|, which with max |Y| bounds every output and partial sum.
+    // sum_i |w_i v_i|, which with max |Y| bounds every term sum of every output.
     let mut total = 0.0f64;
     for ((&d, &v), &w) in dirs.iter().zip(values).zip(weights) {
         normalize(d)?;
@@ -65,43 +72,84 @@ pub fn samples_into<'a, T: Real>(
         }
         total += (w.to_f64() * v.to_f64()).abs();
     }
-    let pass = |q0: usize, q1: usize, acc: &mut [f64; ACCUMULATORS]| {
-        let l_hi = (q1 - 1).isqrt();
-        for ((&d, &v), &w) in dirs.iter().zip(values).zip(weights) {
+    let mut samples = Samples {
+        dirs,
+        values,
+        weights,
+    };
+    if !crate::range::fits::<T>(total * crate::range::basis_bound(lmax))
+        && !sink::in_range::<T>(lmax, 1, &mut samples)
+    {
+        return Err(Error::Overflow);
+    }
+    let out = prefix_mut(out(n)?, n)?;
+    sink::run(lmax, 1, out, &mut samples);
+    Ok(())
+}
+
+/// Weighted samples as a producer (every sample checked by the caller).
+struct Samples<'a, T> {
+    dirs: &'a [[T; 3]],
+    values: &'a [T],
+    weights: &'a [T],
+}
+
+impl<T: Real> Produce<T> for Samples<'_, T> {
+    /// Samples [`LANES`] at a time where [`lane_ready`] (the same values; for f64 outputs
+    /// added to each output in sample order, so the sums are those of one sample at a time,
+    /// for f32 outputs the lanes' terms summed in f64 first), one at a time elsewhere.
+    fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
+        let orders = (block.a, block.b);
+        let mut group = [([0.0f64; 3], 0.0f64); LANES];
+        let mut held = 0;
+        let one = |sink: &mut S, u: [f64; 3], wv: f64| {
+            sink.begin();
+            basis_orders(lmax, orders, u, |_, k, y| sink.add(k, wv * y));
+        };
+        for ((&d, &v), &w) in self.dirs.iter().zip(self.values).zip(self.weights) {
             let Ok(u) = normalize(d.map(|c| c.to_f64())) else {
                 continue;
             };
+            // The same product as the streaming accumulator: (w v) y.
             let wv = w.to_f64() * v.to_f64();
-            real_basis_with(l_hi, u, |_, k, y| {
-                if k >= q0 {
-                    if let Some(a) = acc.get_mut(k - q0) {
-                        *a += wv * y;
-                    }
+            if !lane_ready(lmax, u) {
+                for &(gu, gw) in group.iter().take(held) {
+                    one(sink, gu, gw);
                 }
-            });
-        }
-    };
-    // Beyond the bound, the passes run once without writing, to check every result.
-    if !crate::range::fits::<T>(total * crate::range::basis_bound(lmax)) {
-        let mut q0 = 0;
-        while q0 < n {
-            let q1 = n.min(q0 + ACCUMULATORS);
-            let mut acc = [0.0f64; ACCUMULATORS];
-            pass(q0, q1, &mut acc);
-            if !fit::<T>(acc.get(..q1 - q0).unwrap_or(&[])) {
-                return Err(Error::Overflow);
+                held = 0;
+                one(sink, u, wv);
+                continue;
             }
-            q0 = q1;
+            if let Some(slot) = group.get_mut(held) {
+                *slot = (u, wv);
+            }
+            held += 1;
+            if held == LANES {
+                held = 0;
+                let dirs = group.map(|(u, _)| u);
+                let wv = group.map(|(_, w)| w);
+                // One output at a time, its lanes in sample order (the output's place in
+                // the pass's sequence is the same for every lane).
+                sink.begin();
+                basis_lanes(lmax, orders, &dirs, |k, y| {
+                    if S::IN_ORDER {
+                        let at = sink.mark();
+                        for g in 0..LANES {
+                            sink.seek(at);
+                            sink.add(k, wv[g] * y[g]);
+                        }
+                    } else {
+                        let mut t = 0.0;
+                        for g in 0..LANES {
+                            t += wv[g] * y[g];
+                        }
+                        sink.add(k, t);
+                    }
+                });
+            }
+        }
+        for &(gu, gw) in group.iter().take(held) {
+            one(sink, gu, gw);
         }
     }
-    let out = prefix_mut(out(n)?, n)?;
-    for (index, chunk) in out.chunks_mut(ACCUMULATORS).enumerate() {
-        let q0 = index * ACCUMULATORS;
-        let mut acc = [0.0f64; ACCUMULATORS];
-        pass(q0, q0 + chunk.len(), &mut acc);
-        for (o, a) in chunk.iter_mut().zip(&acc) {
-            *o = T::from_f64(*a);
-        }
-    }
-    Ok(())
 }

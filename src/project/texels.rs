@@ -1,100 +1,211 @@
-//! The texel sink shared by the image projections: every texel's weighted basis summed in
-//! f64 accumulators, in passes of `ACCUMULATORS` outputs so the stack stays bounded.
+//! The basis of one direction for a range of orders, in the order the sinks of `sink` take
+//! it (the weighted samples and the cube map's orbits), and, for the tests, the per-item
+//! projection the image projections must reproduce.
 
+#[cfg(test)]
+use super::sink::{self, Block, Produce, Sink};
 use crate::basis::recurrence::real_basis_with;
+use crate::legendre::recurrence::{Ext, coefficients, column, prescale_exponent};
 use crate::real::Real;
+use crate::real::internals::Internals;
 
 /// `n`, or 1 for 0: chunk sizes and divisors the callers have already checked to be
 /// positive, written so that the compiler sees it too (no panic path in the C ABI).
+#[cfg(test)]
 #[inline(always)]
 pub(super) fn nonzero(n: usize) -> usize {
     n.max(1)
 }
 
-/// f64 accumulators per sweep of the image: 2 KiB of stack, whatever `lmax` is. Larger
-/// outputs are produced in several sweeps.
-pub(super) const ACCUMULATORS: usize = 256;
+/// Directions taken together by [`basis_lanes`].
+pub(super) const LANES: usize = 4;
 
-/// Texels of an image: each visited once per call, with its unit centre direction, its
-/// solid angle and its channels.
+/// Whether [`basis_lanes`] reproduces [`basis_orders`] at the unit direction `d` for bands
+/// `0..=lmax`: away from the poles (where the column takes its polar form) and with sectoral
+/// values that never leave the range where the recurrence renormalizes.
+#[inline(always)]
+pub(super) fn lane_ready(lmax: usize, d: [f64; 3]) -> bool {
+    let rho2 = d[0] * d[0] + d[1] * d[1];
+    // |Y_m^m| >= 0.39 rho^m; renormalization starts below 2^-256 (2 lmax log2 rho >= -500).
+    d[2].abs() <= f64::POLE_X && (lmax <= 89 || lmax as f64 * libm::log2(rho2) >= -500.0)
+}
+
+/// [`basis_orders`] at `LANES` directions at once, each [`lane_ready`]: `emit(k, y)` with
+/// `y[g]` the value at direction `g`, bit for bit the scalar recurrence's (the same
+/// operations in the same order), the coefficients computed once for all lanes.
+// Explicit lane indices: the lane loops vectorize.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+pub(super) fn basis_lanes(
+    lmax: usize,
+    (a, b): (usize, usize),
+    dirs: &[[f64; 3]; LANES],
+    mut emit: impl FnMut(usize, &[f64; LANES]),
+) {
+    let z = dirs.map(|d| d[2]);
+    if a == 0 {
+        let (mut p1, mut p2) = ([f64::Y00; LANES], [0.0; LANES]);
+        emit(0, &p1);
+        for l in 1..=lmax {
+            let [ca, cb] = coefficients::<f64>(l, 0);
+            for g in 0..LANES {
+                let ax = ca * z[g];
+                let p = ax * p1[g] - cb * p2[g];
+                p2[g] = p1[g];
+                p1[g] = p;
+            }
+            emit(l * l + l, &p1);
+        }
+    }
+    let mut sc = [core::f64::consts::SQRT_2 * f64::Y00; LANES];
+    let mut ss = [0.0; LANES];
+    for m in 1..b.min(lmax + 1) {
+        let [f, _] = coefficients::<f64>(m, m);
+        for g in 0..LANES {
+            let ([x, y, _], c, s) = (dirs[g], sc[g], ss[g]);
+            sc[g] = f * (c * x - s * y);
+            ss[g] = f * (c * y + s * x);
+        }
+        if m < a {
+            continue;
+        }
+        let (mut pc, mut ps) = (sc, ss);
+        let (mut qc, mut qs) = ([0.0; LANES], [0.0; LANES]);
+        emit(m * m + 2 * m, &pc);
+        emit(m * m, &ps);
+        for l in m + 1..=lmax {
+            let [ca, cb] = coefficients::<f64>(l, m);
+            for g in 0..LANES {
+                let ax = ca * z[g];
+                let nc = ax * pc[g] - cb * qc[g];
+                let ns = ax * ps[g] - cb * qs[g];
+                qc[g] = pc[g];
+                qs[g] = ps[g];
+                pc[g] = nc;
+                ps[g] = ns;
+            }
+            let k = l * l + l;
+            emit(k + m, &pc);
+            emit(k - m, &ps);
+        }
+    }
+}
+
+/// Calls `emit(l, m, Y_{l,m}(dir), Y_{l,-m}(dir))` (`0` for the second when `m == 0`) for
+/// orders `a <= m < b` of bands `0..=lmax` in the canonical order of `sink`; `dir` unit.
+/// Each `Y_{l,-m}` follows its `Y_{l,m}` in [`basis_orders`], whose values these are.
+#[inline(always)]
+pub(super) fn basis_pairs(
+    lmax: usize,
+    orders: (usize, usize),
+    dir: [f64; 3],
+    mut emit: impl FnMut(usize, usize, f64, f64),
+) {
+    // basis_orders emits (l, +m) then (l, -m) for m > 0, and (l, 0) alone.
+    let mut held = 0.0;
+    basis_orders(lmax, orders, dir, |l, k, y| {
+        let base = l * l + l;
+        if k == base {
+            emit(l, 0, y, 0.0);
+        } else if k > base {
+            held = y;
+        } else {
+            emit(l, base - k, held, y);
+        }
+    });
+}
+
+#[cfg(test)]
+/// Items with a unit direction, a weight and `channels` values each.
 pub(super) trait TexelSource<T> {
     fn for_each_texel(&self, sink: &mut impl FnMut([f64; 3], f64, &[T]));
 }
 
-/// Accumulates `out[c * n + k] = sum over texels of weight * texel_c * Y_k(dir)` in f64,
-/// in passes of [`ACCUMULATORS`] outputs; `texels` replays every texel into the sink once
-/// per pass. `out` holds `channels * (lmax+1)^2` values (the channel count is implied).
-pub(super) fn accumulate_texels<T: Real>(lmax: usize, out: &mut [T], texels: &impl TexelSource<T>) {
-    for (pass, chunk) in out.chunks_mut(ACCUMULATORS).enumerate() {
-        let q0 = pass * ACCUMULATORS;
-        let mut acc = [0.0f64; ACCUMULATORS];
-        texel_pass(lmax, q0, q0 + chunk.len(), texels, &mut acc);
-        for (o, a) in chunk.iter_mut().zip(&acc) {
-            *o = T::from_f64(*a);
-        }
-    }
-}
-
-/// Whether every one of the `outputs` values [`accumulate_texels`] would write is finite in
-/// `T`: the same passes, without writing.
-pub(super) fn texels_fit<T: Real>(
+/// Calls `emit(l, k, Y_k(dir))` for the ACN indices `k` (band `l`) of orders `a <= |m| < b` of bands
+/// `0..=lmax`, in the canonical order of `sink` (`m`, then `l`, then `+m` before `-m`);
+/// `dir` must be unit. The whole range is `basis::recurrence`'s `real_basis_with`, value for
+/// value; a partial range runs the same sectoral recurrence up to `a` without columns.
+#[inline(always)]
+pub(super) fn basis_orders(
     lmax: usize,
-    outputs: usize,
-    texels: &impl TexelSource<T>,
-) -> bool {
-    let mut q0 = 0;
-    while q0 < outputs {
-        let q1 = outputs.min(q0 + ACCUMULATORS);
-        let mut acc = [0.0f64; ACCUMULATORS];
-        texel_pass(lmax, q0, q1, texels, &mut acc);
-        if !fit::<T>(acc.get(..q1 - q0).unwrap_or(&[])) {
-            return false;
-        }
-        q0 = q1;
-    }
-    true
-}
-
-/// Whether every f64 sum is finite once rounded to `T`.
-pub(super) fn fit<T: Real>(acc: &[f64]) -> bool {
-    acc.iter().all(|&a| T::from_f64(a).is_finite())
-}
-
-/// One pass of [`accumulate_texels`]: outputs `q0..q1` (at most [`ACCUMULATORS`]) into `acc`.
-fn texel_pass<T: Real>(
-    lmax: usize,
-    q0: usize,
-    q1: usize,
-    texels: &impl TexelSource<T>,
-    acc: &mut [f64; ACCUMULATORS],
+    (a, b): (usize, usize),
+    dir: [f64; 3],
+    mut emit: impl FnMut(usize, usize, f64),
 ) {
-    let n = nonzero((lmax + 1) * (lmax + 1));
-    // Channels and bands this pass covers: the basis stops at the highest band needed.
-    let (c_lo, c_hi) = (q0 / n, (q1 - 1) / n);
-    let l_hi = if c_lo == c_hi {
-        ((q1 - 1) % n).isqrt()
-    } else {
-        lmax
-    };
-    texels.for_each_texel(&mut |dir, weight, px: &[T]| {
-        let mut add = |k: usize, y: f64| {
-            let wy = weight * y;
-            for c in c_lo..=c_hi {
-                let q = c * n + k;
-                if q >= q0 && q < q1 {
-                    if let (Some(a), Some(p)) = (acc.get_mut(q - q0), px.get(c)) {
-                        *a += wy * p.to_f64();
-                    }
-                }
-            }
+    if a == 0 && b > lmax {
+        // The order real_basis_with emits in: the m = 0 column, then (l, +m), (l, -m).
+        real_basis_with(lmax, dir, &mut emit);
+        return;
+    }
+    let [x, y, z] = dir;
+    let u = (x * x + y * y) / (1.0 + z.abs());
+    if a == 0 {
+        let zonal = Ext {
+            mant: [f64::Y00],
+            exp: 0,
         };
-        if l_hi <= 2 {
-            let y = crate::basis::eval_l2(dir);
-            for (k, &yk) in y.iter().enumerate().take((l_hi + 1) * (l_hi + 1)) {
-                add(k, yk);
-            }
-        } else {
-            real_basis_with(l_hi, dir, |_, k, y| add(k, y));
+        column(lmax, 0, z, u, zonal, |l, v| {
+            emit(l, l * l + l, v.plain()[0])
+        });
+    }
+    let k = prescale_exponent(x.abs().max(y.abs()));
+    let (px, py) = if k == 0 {
+        (x, y)
+    } else {
+        (x.scalbn(-k), y.scalbn(-k))
+    };
+    let mut sectoral = Ext {
+        mant: [core::f64::consts::SQRT_2 * f64::Y00, 0.0],
+        exp: 0,
+    };
+    for m in 1..b.min(lmax + 1) {
+        let [f, _] = coefficients::<f64>(m, m);
+        let [c, s] = sectoral.mant;
+        sectoral.mant = [f * (c * px - s * py), f * (c * py + s * px)];
+        sectoral.exp += k;
+        sectoral.renormalize();
+        if m >= a {
+            column(lmax, m, z, u, sectoral, |l, v| {
+                let [c, s] = v.plain();
+                emit(l, l * l + l + m, c);
+                emit(l, l * l + l - m, s);
+            });
         }
-    });
+    }
+}
+
+#[cfg(test)]
+/// The items of a [`TexelSource`] as a producer of the outputs of `channels` channels.
+struct Texels<'a, S> {
+    source: &'a S,
+}
+
+#[cfg(test)]
+impl<T: Real, Src: TexelSource<T>> Produce<T> for Texels<'_, Src> {
+    fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
+        let n = (lmax + 1) * (lmax + 1);
+        self.source.for_each_texel(&mut |dir, weight, px: &[T]| {
+            sink.begin();
+            let px = px.get(block.c0..block.c1).unwrap_or(&[]);
+            basis_orders(lmax, (block.a, block.b), dir, |_, k, y| {
+                let wy = weight * y;
+                for (c, p) in px.iter().enumerate() {
+                    sink.add((block.c0 + c) * n + k, wy * p.to_f64());
+                }
+            });
+        });
+    }
+}
+
+#[cfg(test)]
+/// Sets `out[c (lmax+1)^2 + k] = sum over items of weight * value_c * Y_k(dir)` for the
+/// `channels` channels of every item (`out` holds `channels (lmax+1)^2` values), summed
+/// as `sink` does for `T`.
+pub(super) fn accumulate_texels<T: Real>(
+    lmax: usize,
+    channels: usize,
+    out: &mut [T],
+    texels: &impl TexelSource<T>,
+) {
+    sink::run(lmax, channels, out, &mut Texels { source: texels });
 }

@@ -1,14 +1,15 @@
 //! The global minimum and maximum of a band-limited function on the unit sphere: exact for
-//! l <= 2 (a trust-region subproblem on the sphere), a documented search for higher bands.
+//! l <= 2 (a trust-region subproblem on the sphere), a grid search with Newton refinement
+//! and a Bernstein certificate for higher bands (`reconstruct::search`).
 
-use crate::basis::recurrence::real_basis_with;
+use super::search::search_min;
 use crate::error::{Error, prefix};
 use crate::index::checked_count;
 use crate::kernels::l2::{C00, C1, C2, C20, C22};
 use crate::real::Real;
 
-/// The largest `lmax` [`minimum`] and [`maximum`] search (bands above 2): the search costs
-/// about `40 (lmax+1)^4` multiply-adds.
+/// The largest `lmax` [`minimum`] and [`maximum`] accept (bands above 2 are searched; the
+/// search costs `O(lmax^3)`).
 pub const EXTREMUM_LMAX: usize = 64;
 
 /// A value of a function on the unit sphere and the unit direction where it is taken.
@@ -253,136 +254,6 @@ pub(crate) fn min_l2(k: &[f64]) -> ([f64; 3], f64) {
     (n, libm::scalbn(v, e))
 }
 
-/// The golden angle `pi (3 - sqrt 5)` of the Fibonacci grid.
-const GOLDEN_ANGLE: f64 = 2.399_963_229_728_653_3;
-
-/// Candidates refined by the search.
-const CANDIDATES: usize = 8;
-
-/// Points of the search's Fibonacci grid for `lmax`: `32 (lmax+1)^2`.
-pub(crate) const fn search_points(lmax: usize) -> usize {
-    32 * (lmax + 1) * (lmax + 1)
-}
-
-/// A unit vector orthogonal to unit `p`, and a second one completing a right-handed frame.
-fn tangent_frame(p: [f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let a = if p[0].abs() < 0.6 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let dot = a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
-    let mut u = [a[0] - dot * p[0], a[1] - dot * p[1], a[2] - dot * p[2]];
-    let r = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
-    u = u.map(|c| c / r);
-    let w = [
-        p[1] * u[2] - p[2] * u[1],
-        p[2] * u[0] - p[0] * u[2],
-        p[0] * u[1] - p[1] * u[0],
-    ];
-    (u, w)
-}
-
-fn unit(v: [f64; 3]) -> [f64; 3] {
-    let r = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    v.map(|c| c / r)
-}
-
-/// The least value of `f` on the unit sphere found by search: `f` at every point of a
-/// Fibonacci grid of `n` points (spacing about `sqrt(4 pi / n)` radians), then the best
-/// `CANDIDATES` grid points at least two spacings apart refined by a compass search in the
-/// tangent plane (8 directions, the step halved when none improves, from one spacing down
-/// to `1e-9` radians).
-pub(crate) fn search_min(n: usize, mut f: impl FnMut([f64; 3]) -> f64) -> ([f64; 3], f64) {
-    let n = n.max(16);
-    let spacing = (4.0 * core::f64::consts::PI / n as f64).sqrt();
-    let near = libm::cos(2.0 * spacing);
-    let mut best: [([f64; 3], f64); CANDIDATES] = [([0.0, 0.0, 1.0], f64::INFINITY); CANDIDATES];
-    for i in 0..n {
-        let z = 1.0 - (2 * i + 1) as f64 / n as f64;
-        let r = ((1.0 - z) * (1.0 + z)).max(0.0).sqrt();
-        let (s, c) = libm::sincos(GOLDEN_ANGLE * i as f64);
-        let p = [r * c, r * s, z];
-        let v = f(p);
-        if v.is_nan() || v >= best[CANDIDATES - 1].1 {
-            continue;
-        }
-        // A better candidate close by makes this one redundant; a worse one close by is
-        // replaced; otherwise the worst is.
-        let mut slot = CANDIDATES - 1;
-        let mut skip = false;
-        for (j, b) in best.iter().enumerate() {
-            let dot = b.0[0] * p[0] + b.0[1] * p[1] + b.0[2] * p[2];
-            if b.1.is_finite() && dot > near {
-                if b.1 <= v {
-                    skip = true;
-                } else {
-                    slot = j;
-                }
-                break;
-            }
-        }
-        if skip {
-            continue;
-        }
-        // Insert at `slot`, then bubble it up to keep `best` sorted.
-        if let Some(b) = best.get_mut(slot) {
-            *b = (p, v);
-        }
-        for j in (1..CANDIDATES).rev() {
-            if j <= slot && best[j].1 < best[j - 1].1 {
-                best.swap(j, j - 1);
-            }
-        }
-    }
-    let mut out = best[0];
-    for &(start, v0) in best.iter() {
-        if !v0.is_finite() {
-            continue;
-        }
-        let (mut p, mut v) = (start, v0);
-        let mut h = spacing;
-        let mut steps = 0;
-        while h > 1e-9 && steps < 2000 {
-            steps += 1;
-            let (u, w) = tangent_frame(p);
-            let mut moved = false;
-            for k in 0..8 {
-                let (s, c) = libm::sincos(k as f64 * core::f64::consts::FRAC_PI_4);
-                let q = unit([
-                    p[0] + h * (c * u[0] + s * w[0]),
-                    p[1] + h * (c * u[1] + s * w[1]),
-                    p[2] + h * (c * u[2] + s * w[2]),
-                ]);
-                let fq = f(q);
-                if fq < v {
-                    (p, v) = (q, fq);
-                    moved = true;
-                    break;
-                }
-            }
-            if !moved {
-                h *= 0.5;
-            }
-        }
-        if v < out.1 {
-            out = (p, v);
-        }
-    }
-    out
-}
-
-/// `sum_k (scale c_k) Y_k(n)` in f64 for a unit `n`.
-pub(crate) fn eval_f64<T: Real>(lmax: usize, coeffs: &[T], scale: f64, n: [f64; 3]) -> f64 {
-    let mut s = 0.0;
-    real_basis_with(lmax, n, |_, k, y| {
-        if let Some(c) = coeffs.get(k) {
-            s += scale * c.to_f64() * y;
-        }
-    });
-    s
-}
-
 fn checked<T: Real>(lmax: usize, coeffs: &[T]) -> Result<&[T], Error> {
     if lmax > EXTREMUM_LMAX {
         return Err(Error::LmaxTooLarge);
@@ -413,7 +284,9 @@ fn extremum<T: Real>(lmax: usize, coeffs: &[T], sign: f64) -> Result<Extremum<T>
         }
         min_l2(&k)
     } else {
-        search_min(search_points(lmax), |n| eval_f64(lmax, coeffs, scale, n))
+        search_min(lmax, |_, k| {
+            coeffs.get(k).map_or(0.0, |c| scale * c.to_f64())
+        })
     };
     let value = T::from_f64(libm::scalbn(sign * v, e));
     let dir = n.map(T::from_f64);
@@ -438,14 +311,21 @@ const SCALE_ABOVE: f64 = 1.157_920_892_373_161_9e77;
 /// rounding where the minimizer is unique (it is not, for example, for a zonal `Y_{2,0}`,
 /// whose minimum is the whole equator: one point of it is returned).
 ///
-/// For `3 <= lmax <= 64` it is a **search**, not a proof: `f` is sampled on a Fibonacci
-/// grid of `32 (lmax+1)^2` points (spacing about `0.63 / (lmax+1)` radians, a quarter of the
-/// distance between neighbouring extrema of a band-`lmax` function), and the best 8 grid
-/// points at least two spacings apart are refined by a compass search on the sphere down to
-/// `1e-9` radians. A basin narrower than the grid spacing can be missed. Cost: about
-/// `40 (lmax+1)^4` multiply-adds (measured on a shared x86-64 machine: 1.4 ms at lmax = 4,
-/// 4 ms at lmax = 8, 23 ms at lmax = 16; a few microseconds for lmax <= 2).
-/// No allocation; the stack holds a few dozen f64. Computed in f64, rounded once to `T`.
+/// For `3 <= lmax <= 64` it is a **search with a certificate** (`reconstruct::search`):
+/// `f` on a grid of `2 (lmax+1)` rings by `4 (lmax+1)` azimuths (spacing
+/// `pi / (2 (lmax+1))`) by separated sums, Newton's method on the sphere from the best 8
+/// grid points at least two spacings apart, then for every grid cell the lower bound
+/// `min(corners) - (G dt^2 + R dp^2)/8` from Bernstein's inequality (`G` bounds the second
+/// derivative along great circles, `R` along the ring); the cells whose bound is below the
+/// minimum found and that are more than two spacings from a refined minimum seed up to 8
+/// more Newton runs. Where no cell fails, the minimum is global to about `1e-12` of
+/// `sum_l sqrt((2l+1)/(4 pi)) |c_l|`; a second basin closer than two grid spacings to a
+/// refined one, or more than 8 failing regions, can still hide a lower value. Cost:
+/// `O(lmax^3)` for the grid and `O(lmax^2)` per Newton step (measured on a shared x86-64
+/// machine under load: 9 to 12 ms at lmax = 64, about 0.3 ms at lmax = 8; a few microseconds
+/// for lmax <= 2).
+/// No allocation; the stack holds two rings of the grid (f32 lower bounds) and one ring's
+/// Fourier coefficients, about 3 KiB. Computed in f64, rounded once to `T`.
 ///
 /// # Errors
 /// [`Error::LmaxTooLarge`] for `lmax > 64`, [`Error::BufferTooSmall`] when `coeffs` is
@@ -472,7 +352,7 @@ pub fn minimum<T: Real>(lmax: usize, coeffs: &[T]) -> Result<Extremum<T>, Error>
 
 /// The maximum over the unit sphere of `sum_{l <= lmax} sum_m c_{l,m} Y_{l,m}(n)` and a
 /// direction where it is taken: [`minimum`] of `-f`, with the same method, accuracy, cost
-/// and errors (exact for `lmax <= 2`, a search above).
+/// and errors (exact for `lmax <= 2`, a certified search above).
 ///
 /// ```
 /// let mut c = [0.0f32; 9];
@@ -506,6 +386,11 @@ mod tests {
                 assert!((s - m[i][j]).abs() < 1e-14, "{i} {j}");
             }
         }
+    }
+
+    fn unit(v: [f64; 3]) -> [f64; 3] {
+        let r = libm::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        v.map(|c| c / r)
     }
 
     #[test]

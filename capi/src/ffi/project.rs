@@ -95,8 +95,7 @@ unsafe fn project_equirect_impl<T: Real>(
     let needed = mul(n, c)?;
     check_len(needed, out.len())?;
     disjoint(out.span(needed), &[Span::of(pixels)])?;
-    // The pixels are checked finite by the projection itself (its row sums see every
-    // pixel); `out` is zeroed and handed over only once that succeeded.
+    // `out` is zeroed and handed over only once every check (the range included) passed.
     to_status(spharm::internal::project_equirect_into(
         lmax as usize,
         w,
@@ -155,14 +154,17 @@ unsafe fn project_cubemap_impl<T: Real>(
 /// as a callback f(dir, ctx) of the unit direction (dir points to 3 values, valid during the
 /// call), by Gauss-Legendre quadrature in z (nodes points) times a uniform rule in phi (2 nodes
 /// points), accumulated in double: exact for functions band-limited to degree
-/// 2 nodes - 1 - lmax. f is called 2 nodes^2 times per pass of 256 outputs. Errors:
-/// SPHARM_ERR_NULL_POINTER (NULL f; ctx may be NULL), SPHARM_ERR_DOMAIN (nodes 0 or above
-/// 2^24), SPHARM_ERR_CALLBACK when f returns NaN or Inf (out untouched when this happens on
-/// the first pass, which covers every output for lmax <= 15),
+/// 2 nodes - 1 - lmax. By rings: O(nodes^2 lmax + nodes lmax^2); f is called 2 nodes^2
+/// times to check every value first, then 2 nodes^2 times per sweep of 32 orders (about 7 ms
+/// at lmax 64 with 130 nodes). Errors: SPHARM_ERR_NULL_POINTER (NULL f; ctx may be NULL),
+/// SPHARM_ERR_DOMAIN (nodes 0 or above 2^24), SPHARM_ERR_CALLBACK when f returns NaN or Inf
+/// (out untouched, unless f changes its answer between calls at the same point),
 /// SPHARM_ERR_BUFFER_TOO_SMALL, SPHARM_ERR_OVERFLOW when finite values of f give a
-/// coefficient beyond the type's range (out untouched; for values so large that the bound
-/// sum |w f| sqrt((2 lmax + 1)/(4 pi)) exceeds half the largest finite value, the passes
-/// past the first run once more to check, calling f again).
+/// coefficient beyond the type's range (out untouched; when the bound
+/// sum |w f| sqrt((2 lmax + 1)/(4 pi)) exceeds half the largest finite value, the rings are
+/// swept once more per window of 64 outputs without writing, calling f again, and the error
+/// is returned when the terms of some output sum in magnitude beyond half the largest
+/// finite value; in double also when 4 nodes max |f| exceeds half of DBL_MAX).
 ///
 /// # Safety
 /// f must be safe to call with ctx; out must point to out_len writable doubles.
@@ -201,9 +203,13 @@ pub unsafe extern "C" fn spharm_project_fn_f32(
 /// accumulated in double. For a Monte-Carlo estimate with uniform directions use
 /// weights[i] = 4 pi / count. Every sample is checked first: a zero or non-finite direction,
 /// value or weight is an error and nothing is written. SPHARM_ERR_OVERFLOW (nothing
-/// written) when finite samples give a coefficient beyond the type's range (checked by a
-/// first pass without writing when sum |w_i v_i| sqrt((2 lmax + 1)/(4 pi)) exceeds half the
-/// largest finite value).
+/// written) when finite samples give a coefficient beyond the type's range: when
+/// sum |w_i v_i| sqrt((2 lmax + 1)/(4 pi)) exceeds half the largest finite value, the
+/// samples are visited once more per window of 64 outputs without writing, and the error is
+/// returned when the terms |w_i v_i Y_k(dirs[i])| of some output sum beyond half the
+/// largest finite value.
+/// Cost: one basis evaluation per sample, O(count lmax^2), summed in out itself (about 5 ms
+/// for 65536 samples at lmax 8, 0.4 s at lmax 64; floats twice that).
 /// Overlap: out must not overlap dirs, values or weights (SPHARM_ERR_OVERLAP).
 ///
 /// # Safety
@@ -247,14 +253,17 @@ pub unsafe extern "C" fn spharm_project_samples_f32(
 /// row-major with channels interleaved (pixels[(j * width + i) * channels + c]); row 0 is at
 /// theta = 0 (+z); pixel (i, j) covers phi in [-pi + 2 pi i/W, -pi + 2 pi (i+1)/W] and theta
 /// in [pi j/H, pi (j+1)/H], sampled at its centre and weighted by its exact solid angle.
-/// Sums are accumulated in double. Errors: SPHARM_ERR_BAD_IMAGE for a zero width, height or
+/// Sums are accumulated in double. By rows: O(W H channels lmax + H channels lmax^2) (about
+/// 9 ms for 1024 x 512 x 3 at lmax 8, 55 to 75 ms at lmax 64). Errors: SPHARM_ERR_BAD_IMAGE
+/// for a zero width, height or
 /// channels (or a pixel count that overflows size_t), SPHARM_ERR_BAD_LENGTH when the pixel
 /// buffer's size in bytes would exceed PTRDIFF_MAX, SPHARM_ERR_NON_FINITE for a NaN/Inf
 /// pixel, SPHARM_ERR_BUFFER_TOO_SMALL when out_len < channels * (lmax+1)^2,
-/// SPHARM_ERR_OVERFLOW when finite pixels give a coefficient beyond the type's range (for
-/// more than 256 outputs and pixels above MAX / (2 (width + sqrt(4 pi (2 lmax + 1)))), the
-/// passes run once more without writing to check); out untouched
-/// on error.
+/// SPHARM_ERR_OVERFLOW when finite pixels give a coefficient beyond the type's range (when
+/// max |pixel| sqrt(4 pi (2 lmax + 1)) exceeds half the largest finite value, the image is
+/// swept once more per window of 64 outputs without writing, and the error is returned
+/// when the terms of some output sum in magnitude beyond half the largest finite value; in
+/// double also when 2 width max |pixel| exceeds half of DBL_MAX); out untouched on error.
 /// Overlap: out must not overlap pixels (SPHARM_ERR_OVERLAP).
 ///
 /// # Safety
@@ -299,8 +308,11 @@ pub unsafe extern "C" fn spharm_project_equirect_f32(
 /// faces[((face * size + j) * size + i) * channels + c]. Texel directions are OpenGL's
 /// (u = 2s - 1, v = 2t - 1): +X (1, -v, -u), -X (-1, -v, u), +Y (u, 1, v),
 /// -Y (u, -1, -v), +Z (u, -v, 1), -Z (-u, -v, -1); each texel is weighted by its exact
-/// solid angle. out[c * (lmax+1)^2 + k], accumulated in double. Errors as
-/// spharm_project_equirect_f64.
+/// solid angle. out[c * (lmax+1)^2 + k], accumulated in double. Cost: one basis evaluation
+/// per orbit of the sixteen cube symmetries about z, O(size^2 channels lmax^2 / 16) (about
+/// 35 ms for 6 x 256^2 x 3 at lmax 8, 1.1 s at lmax 64; floats about three times that).
+/// Errors as spharm_project_equirect_f64 (in double, SPHARM_ERR_OVERFLOW also when
+/// 32 max |texel| sqrt((2 lmax + 1)/(4 pi)) exceeds half of DBL_MAX).
 /// Overlap: out must not overlap faces (SPHARM_ERR_OVERLAP).
 ///
 /// # Safety
