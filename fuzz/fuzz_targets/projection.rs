@@ -31,7 +31,7 @@ fn run<T: F>(op: u8, r: &mut Input) {
 }
 
 fn project_fn<T: F>(r: &mut Input) {
-    // Up to two passes of 256 outputs (lmax 15 and below take one).
+    // One checking pass over the nodes, then one per sweep of 32 orders.
     let lmax = r.lmax(20, LMAX_SPECIALS);
     let nodes = match r.u8() {
         250 => 0,
@@ -69,7 +69,7 @@ fn project_fn<T: F>(r: &mut Input) {
     let st = unsafe { T::project_fn(lmax, nodes, f, ctx_ptr, out.ptr(), out.dlen()) };
     let per_pass = (2 * nodes as usize).saturating_mul(nodes as usize);
     e.value(!ctx.bad_calls.is_empty(), SPHARM_ERR_CALLBACK);
-    // Garbage after the first pass (lmax >= 16) may leave out partly written: documented.
+    // Garbage after the checking pass may leave out partly written: documented.
     if ctx.bad_calls.first().is_some_and(|&c| c >= per_pass) {
         e.also(
             SPHARM_ERR_CALLBACK,
