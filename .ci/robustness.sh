@@ -46,10 +46,26 @@ cargo +nightly --version
 cargo +nightly miri --version
 
 step "every export of include/spharm.h is fuzzed and unit-tested"
+# The typed exports are called through the methods of shared tables (`c_eval` for
+# spharm_eval_f64 and spharm_eval_f32), so a typed export counts as covered in a tree where
+# its method is called; every other export must be named there.
+TABLES=capi/src/ffi/tests/table
+declare -A method=()
+while read -r m f64 f32; do
+    method[$f64]=$m
+    method[$f32]=$m
+done < <(cat "$TABLES"/*.rs | tr '\n' ' ' | sed 's/;/;\n/g' |
+    sed -n 's/.*[[:space:]]\(c_[a-z0-9_]*\)(.*=>[[:space:]]*\(spharm_[a-z0-9_]*\),[[:space:]]*\(spharm_[a-z0-9_]*\);.*/\1 \2 \3/p')
+[[ ${#method[@]} -gt 0 ]] || { echo "error: no exports read from $TABLES" >&2; exit 1; }
 missing=0
 for name in $(grep -o 'spharm_[a-z0-9_]*(' include/spharm.h | tr -d '(' | sort -u); do
     for f in fuzz/fuzz_targets capi/src/ffi/tests; do
-        if ! grep -rqw "$name" "$f"; then
+        if [[ -n "${method[$name]:-}" ]]; then
+            found=$(grep -rlE "::${method[$name]}\b" "$f" | grep -v "^$TABLES/" || true)
+        else
+            found=$(grep -rlw "$name" "$f" | grep -v "^$TABLES/" || true)
+        fi
+        if [[ -z "$found" ]]; then
             echo "error: $name is not used in $f" >&2
             missing=1
         fi

@@ -65,7 +65,7 @@ fn eval<T: F>(r: &mut Input) {
     if let Some(c) = dir_error(dir.initial()) {
         e.value(true, c);
     }
-    let st = unsafe { T::eval(lmax, dir.cptr(), out.ptr(), out.dlen()) };
+    let st = unsafe { T::c_eval(lmax, dir.cptr(), out.ptr(), out.dlen()) };
     let n = n.unwrap_or(0);
     if e.check(st, &[&dir], &[(&out, n)]) {
         check_basis(&out.data()[..n], lmax as usize, "eval");
@@ -92,7 +92,7 @@ fn eval_batch<T: F>(r: &mut Input) {
     if let Some(c) = dirs.initial().chunks_exact(3).find_map(dir_error) {
         e.value(true, c);
     }
-    let st = unsafe { T::eval_batch(lmax, dirs.cptr(), count_dirs, out.ptr(), out.dlen()) };
+    let st = unsafe { T::c_eval_batch(lmax, dirs.cptr(), count_dirs, out.ptr(), out.dlen()) };
     let needed = needed.unwrap_or(0);
     if e.check(st, &[&dirs], &[(&out, needed)]) {
         let n = n.unwrap_or(1).max(1);
@@ -107,7 +107,7 @@ fn eval_l2<T: F>(r: &mut Input) {
     let mut out = r.fixed_output::<T>(9);
     let mut e = Expect::new(format!("eval_l2_{}", T::NAME), &[&dir, &out]);
     e.unchecked();
-    let st = unsafe { T::eval_l2(dir.cptr(), out.ptr()) };
+    let st = unsafe { T::c_eval_l2(dir.cptr(), out.ptr()) };
     if e.check(st, &[&dir], &[(&out, 9)]) && moderate(dir.data(), 1e6) {
         assert!(
             finite(out.data()),
@@ -133,7 +133,7 @@ fn eval_l2_batch<T: F>(r: &mut Input) {
         SPHARM_ERR_BUFFER_TOO_SMALL,
     );
     e.unchecked();
-    let st = unsafe { T::eval_l2_batch(dirs.cptr(), count_dirs, out.ptr(), out.dlen()) };
+    let st = unsafe { T::c_eval_l2_batch(dirs.cptr(), count_dirs, out.ptr(), out.dlen()) };
     let needed = needed.unwrap_or(0);
     if e.check(st, &[&dirs], &[(&out, needed)]) && moderate(dirs.data(), 1e6) {
         assert!(finite(&out.data()[..needed]));
@@ -158,7 +158,7 @@ fn eval_l2_soa<T: F>(r: &mut Input) {
     );
     e.unchecked();
     let st = unsafe {
-        T::eval_l2_soa(
+        T::c_eval_l2_soa(
             x.cptr(),
             y.cptr(),
             z.cptr(),
@@ -201,9 +201,9 @@ fn legendre<T: F>(r: &mut Input, normalized: bool) {
     }
     let st = unsafe {
         if normalized {
-            T::legendre_norm(l, m, x, out.ptr())
+            T::c_legendre_norm(l, m, x, out.ptr())
         } else {
-            T::legendre(l, m, x, out.ptr())
+            T::c_legendre(l, m, x, out.ptr())
         }
     };
     if e.check(st, &[], &[(&out, 1)]) {
@@ -246,7 +246,7 @@ fn complex<T: F>(r: &mut Input) {
         theta.is_finite() && !(theta >= T::ZERO && theta <= T::PI),
         SPHARM_ERR_DOMAIN,
     );
-    let st = unsafe { T::complex(l, m, theta, phi, re.ptr(), im.ptr()) };
+    let st = unsafe { T::c_complex(l, m, theta, phi, re.ptr(), im.ptr()) };
     if e.check(st, &[], &[(&re, 1), (&im, 1)]) {
         let (a, b) = (re.data()[0].to_f64(), im.data()[0].to_f64());
         assert!(
@@ -265,7 +265,7 @@ fn lambert<T: F>(r: &mut Input) {
     let mut out = r.fixed_output::<T>(1);
     let mut e = Expect::new(format!("lambert_{} l {l}", T::NAME), &[&out]);
     e.value(l as usize > 65535, SPHARM_ERR_LMAX_TOO_LARGE);
-    let st = unsafe { T::lambert(l, out.ptr()) };
+    let st = unsafe { T::c_lambert(l, out.ptr()) };
     if e.check(st, &[], &[(&out, 1)]) {
         let v = out.data()[0].to_f64();
         assert!(
@@ -286,7 +286,7 @@ fn exit_radiance<T: F>(r: &mut Input) {
         !albedo.is_finite() || !e_in.is_finite(),
         SPHARM_ERR_NON_FINITE,
     );
-    let st = unsafe { T::lambert_exit_radiance(albedo, e_in, out.ptr()) };
+    let st = unsafe { T::c_lambert_exit_radiance(albedo, e_in, out.ptr()) };
     if e.check(st, &[], &[(&out, 1)]) && moderate(&[albedo, e_in], 1e6) {
         assert!(out.data()[0].is_finite());
     }

@@ -56,7 +56,7 @@ fn dot<T: F>(r: &mut Input) {
         n.is_some_and(|n| a.dlen() < n || b.dlen() < n),
         SPHARM_ERR_BUFFER_TOO_SMALL,
     );
-    let st = unsafe { T::dot(lmax, a.cptr(), a.dlen(), b.cptr(), b.dlen(), out.ptr()) };
+    let st = unsafe { T::c_dot(lmax, a.cptr(), a.dlen(), b.cptr(), b.dlen(), out.ptr()) };
     if e.check(st, &[&a, &b], &[(&out, 1)]) {
         let n = n.unwrap();
         if moderate(&a.data()[..n], 1e6) && moderate(&b.data()[..n], 1e6) {
@@ -82,9 +82,9 @@ fn add_or_lerp<T: F>(r: &mut Input, lerp: bool) {
     }
     let st = unsafe {
         if lerp {
-            T::lerp(lmax, a.ptr(), a.dlen(), b.cptr(), b.dlen(), t)
+            T::c_lerp(lmax, a.ptr(), a.dlen(), b.cptr(), b.dlen(), t)
         } else {
-            <T as F>::add(lmax, a.ptr(), a.dlen(), b.cptr(), b.dlen())
+            T::c_add(lmax, a.ptr(), a.dlen(), b.cptr(), b.dlen())
         }
     };
     let n = n.unwrap_or(0);
@@ -108,9 +108,9 @@ fn add_or_lerp<T: F>(r: &mut Input, lerp: bool) {
             false,
             |b, a| unsafe {
                 if lerp {
-                    T::lerp(lmax, a, n, b, n, t)
+                    T::c_lerp(lmax, a, n, b, n, t)
                 } else {
-                    <T as F>::add(lmax, a, n, b, n)
+                    T::c_add(lmax, a, n, b, n)
                 }
             },
         );
@@ -138,7 +138,7 @@ fn scale<T: F>(r: &mut Input) {
             "a finite coefficient times s overflows",
         );
     }
-    let st = unsafe { T::scale(lmax, a.ptr(), a.dlen(), s) };
+    let st = unsafe { T::c_scale(lmax, a.ptr(), a.dlen(), s) };
     let n = n.unwrap_or(0);
     e.check(st, &[], &[(&a, n)]);
 }
@@ -192,7 +192,7 @@ fn rotate<T: F>(r: &mut Input) {
         None => e.also(SPHARM_ERR_NOT_ROTATION, "at the edge of the tolerance"),
         _ => {}
     }
-    let st = unsafe { T::rotate(lmax, rot.cptr(), input.cptr(), out.ptr(), input.dlen()) };
+    let st = unsafe { T::c_rotate(lmax, rot.cptr(), input.cptr(), out.ptr(), input.dlen()) };
     let n = n.unwrap_or(0);
     if e.check(st, &[&rot, &input], &[(&out, n)]) && moderate(&input.data()[..n], 1e6) {
         let b = out.data();
@@ -226,7 +226,7 @@ fn rotate<T: F>(r: &mut Input) {
             n,
             shift,
             n > 256,
-            |i, o| unsafe { T::rotate(lmax, rot.as_ptr(), i, o, n) },
+            |i, o| unsafe { T::c_rotate(lmax, rot.as_ptr(), i, o, n) },
         );
     }
 }
@@ -258,7 +258,7 @@ fn rotate_z<T: F>(r: &mut Input) {
     if let Some(n) = n.filter(|&n| n <= input.len) {
         e.value(!finite(&input.initial()[..n]), SPHARM_ERR_NON_FINITE);
     }
-    let st = unsafe { T::rotate_z(lmax, angle, input.cptr(), out.ptr(), input.dlen()) };
+    let st = unsafe { T::c_rotate_z(lmax, angle, input.cptr(), out.ptr(), input.dlen()) };
     let n = n.unwrap_or(0);
     if e.check(st, &[&input], &[(&out, n)]) && moderate(&input.data()[..n], 1e6) {
         assert!(finite(&out.data()[..n]), "rotate_z: {:?}", &out.data()[..n]);
@@ -272,7 +272,7 @@ fn rotate_z<T: F>(r: &mut Input) {
             n,
             shift,
             n > 256,
-            |i, o| unsafe { T::rotate_z(lmax, angle, i, o, n) },
+            |i, o| unsafe { T::c_rotate_z(lmax, angle, i, o, n) },
         );
     }
 }
@@ -280,18 +280,18 @@ fn rotate_z<T: F>(r: &mut Input) {
 fn convert<T: F>(r: &mut Input) {
     type Conv<T> = unsafe fn(u32, *mut T, usize) -> i32;
     let all: [(&str, Conv<T>); 12] = [
-        ("to_condon_shortley", T::to_condon_shortley),
-        ("from_condon_shortley", T::from_condon_shortley),
-        ("to_four_pi", T::to_four_pi),
-        ("from_four_pi", T::from_four_pi),
-        ("to_schmidt", T::to_schmidt),
-        ("from_schmidt", T::from_schmidt),
-        ("to_unnormalized", T::to_unnormalized),
-        ("from_unnormalized", T::from_unnormalized),
-        ("to_sn3d", T::to_sn3d),
-        ("from_sn3d", T::from_sn3d),
-        ("to_n3d", T::to_n3d),
-        ("from_n3d", T::from_n3d),
+        ("to_condon_shortley", T::c_to_condon_shortley),
+        ("from_condon_shortley", T::c_from_condon_shortley),
+        ("to_four_pi", T::c_to_four_pi),
+        ("from_four_pi", T::c_from_four_pi),
+        ("to_schmidt", T::c_to_schmidt),
+        ("from_schmidt", T::c_from_schmidt),
+        ("to_unnormalized", T::c_to_unnormalized),
+        ("from_unnormalized", T::c_from_unnormalized),
+        ("to_sn3d", T::c_to_sn3d),
+        ("from_sn3d", T::c_from_sn3d),
+        ("to_n3d", T::c_to_n3d),
+        ("from_n3d", T::c_from_n3d),
     ];
     let (name, f) = all[r.u8() as usize % 12];
     let lmax = r.lmax(40, LMAX_SPECIALS);
@@ -346,7 +346,7 @@ fn multiply<T: F>(r: &mut Input) {
         );
     }
     let st = unsafe {
-        T::multiply(
+        T::c_multiply(
             la,
             a.cptr(),
             a.dlen(),
@@ -387,7 +387,7 @@ fn multiply_l2<T: F>(r: &mut Input) {
         SPHARM_ERR_NON_FINITE,
     );
     let st = unsafe {
-        T::multiply_l2(
+        T::c_multiply_l2(
             a.cptr(),
             a.dlen(),
             b.cptr(),
@@ -428,7 +428,7 @@ fn multiply_matrix<T: F>(r: &mut Input) {
             SPHARM_ERR_NON_FINITE,
         );
     }
-    let st = unsafe { T::multiply_matrix(l, lb, b.cptr(), b.dlen(), out.ptr(), out.dlen()) };
+    let st = unsafe { T::c_multiply_matrix(l, lb, b.cptr(), b.dlen(), out.ptr(), out.dlen()) };
     let written = nn.unwrap_or(0);
     if e.check(st, &[&b], &[(&out, written)]) && moderate(&b.data()[..nb.unwrap()], 1e6) {
         assert!(finite(&out.data()[..written]), "multiply_matrix");

@@ -18,17 +18,17 @@ const HUGE_COUNTS: &[usize] = &[usize::MAX, usize::MAX / 2, usize::MAX / 3 + 1, 
 
 /// This target's exports, as an extension of `F`.
 macro_rules! ffi_ext {
-    ($( $name:ident ( $($arg:ident : $ty:ty),* $(,)? ) => $f64:ident, $f32:ident; )*) => {
-        trait Fx: F {
+    ($trait:ident { $( $name:ident ( $($arg:ident : $ty:ty),* $(,)? ) => $f64:ident, $f32:ident; )* }) => {
+        trait $trait: F {
             $( #[allow(clippy::too_many_arguments)] unsafe fn $name($($arg: $ty),*) -> i32; )*
         }
-        impl Fx for f64 {
+        impl $trait for f64 {
             $( unsafe fn $name($($arg: $ty),*) -> i32 {
                 // SAFETY: forwarded; every caller passes buffers as the export's # Safety asks.
                 unsafe { $f64($($arg),*) }
             } )*
         }
-        impl Fx for f32 {
+        impl $trait for f32 {
             $( unsafe fn $name($($arg: $ty),*) -> i32 {
                 // SAFETY: as above.
                 unsafe { $f32($($arg),*) }
@@ -37,48 +37,7 @@ macro_rules! ffi_ext {
     };
 }
 
-ffi_ext! {
-    to_unity(input: *const Self, in_len: usize, out: *mut Self, out_len: usize)
-        => spharm_to_unity_f64, spharm_to_unity_f32;
-    from_unity(input: *const Self, in_len: usize, out: *mut Self, out_len: usize)
-        => spharm_from_unity_f64, spharm_from_unity_f32;
-    to_unity_shader(input: *const Self, in_len: usize, out: *mut Self, out_len: usize)
-        => spharm_to_unity_shader_f64, spharm_to_unity_shader_f32;
-    from_unity_shader(input: *const Self, in_len: usize, out: *mut Self, out_len: usize)
-        => spharm_from_unity_shader_f64, spharm_from_unity_shader_f32;
-    to_threejs(input: *const Self, in_len: usize, out: *mut Self, out_len: usize)
-        => spharm_to_threejs_f64, spharm_to_threejs_f32;
-    from_threejs(input: *const Self, in_len: usize, out: *mut Self, out_len: usize)
-        => spharm_from_threejs_f64, spharm_from_threejs_f32;
-    to_filament(input: *const Self, in_len: usize, out: *mut Self, out_len: usize)
-        => spharm_to_filament_f64, spharm_to_filament_f32;
-    from_filament(input: *const Self, in_len: usize, out: *mut Self, out_len: usize)
-        => spharm_from_filament_f64, spharm_from_filament_f32;
-    remap_axes(lmax: u32, map: *const i32, input: *const Self, out: *mut Self, len: usize)
-        => spharm_remap_axes_f64, spharm_remap_axes_f32;
-    z_up_to_y_up(lmax: u32, input: *const Self, out: *mut Self, len: usize)
-        => spharm_z_up_to_y_up_f64, spharm_z_up_to_y_up_f32;
-    y_up_to_z_up(lmax: u32, input: *const Self, out: *mut Self, len: usize)
-        => spharm_y_up_to_z_up_f64, spharm_y_up_to_z_up_f32;
-    accumulate(lmax: u32, dir: *const Self, value: *const Self, channels: usize, weight: Self,
-        acc: *mut f64, acc_len: usize)
-        => spharm_accumulate_f64, spharm_accumulate_f32;
-    accumulate_finish(lmax: u32, channels: usize, normalization: i32, acc: *const f64,
-        acc_len: usize, out: *mut Self, out_len: usize)
-        => spharm_accumulate_finish_f64, spharm_accumulate_finish_f32;
-    irradiance_rms_error(lmax: u32, light: *const Self, light_len: usize, band_limit: u32,
-        out: *mut Self)
-        => spharm_irradiance_rms_error_f64, spharm_irradiance_rms_error_f32;
-    radiance_rms_error(lmax: u32, coeffs: *const Self, len: usize, band_limit: u32,
-        out: *mut Self)
-        => spharm_radiance_rms_error_f64, spharm_radiance_rms_error_f32;
-    irradiance_error_bound(lmax: u32, light: *const Self, light_len: usize, band_limit: u32,
-        out: *mut Self)
-        => spharm_irradiance_error_bound_f64, spharm_irradiance_error_bound_f32;
-    bands_for_tolerance(lmax: u32, light: *const Self, light_len: usize, channels: usize,
-        tolerance: Self, relative: u32, pointwise: u32, out_band_limit: *mut u32)
-        => spharm_irradiance_bands_for_tolerance_f64, spharm_irradiance_bands_for_tolerance_f32;
-}
+include!("../../capi/src/ffi/tests/table/formats.rs");
 
 fuzz_target!(|data: &[u8]| {
     let mut r = Input::new(data);
@@ -90,7 +49,7 @@ fuzz_target!(|data: &[u8]| {
     }
 });
 
-fn run<T: Fx>(op: u8, r: &mut Input) {
+fn run<T: FormatsFfi>(op: u8, r: &mut Input) {
     match op % 18 {
         op @ 0..=7 => convert::<T>(op, r),
         8 => remap_axes::<T>(r),
@@ -155,16 +114,16 @@ fn state_len(lmax: u32, channels: usize) -> Result<usize, i32> {
 
 type Convert<T> = unsafe fn(*const T, usize, *mut T, usize) -> i32;
 
-fn convert<T: Fx>(op: u8, r: &mut Input) {
+fn convert<T: FormatsFfi>(op: u8, r: &mut Input) {
     let all: [(&str, Convert<T>, usize, usize); 8] = [
-        ("to_unity", T::to_unity, 27, 27),
-        ("from_unity", T::from_unity, 27, 27),
-        ("to_unity_shader", T::to_unity_shader, 27, 28),
-        ("from_unity_shader", T::from_unity_shader, 28, 27),
-        ("to_threejs", T::to_threejs, 27, 27),
-        ("from_threejs", T::from_threejs, 27, 27),
-        ("to_filament", T::to_filament, 27, 27),
-        ("from_filament", T::from_filament, 27, 27),
+        ("to_unity", T::c_to_unity, 27, 27),
+        ("from_unity", T::c_from_unity, 27, 27),
+        ("to_unity_shader", T::c_to_unity_shader, 27, 28),
+        ("from_unity_shader", T::c_from_unity_shader, 28, 27),
+        ("to_threejs", T::c_to_threejs, 27, 27),
+        ("from_threejs", T::c_from_threejs, 27, 27),
+        ("to_filament", T::c_to_filament, 27, 27),
+        ("from_filament", T::c_from_filament, 27, 27),
     ];
     let (name, f, m, n) = all[op as usize];
     let mut input = r.input::<T>(m);
@@ -197,10 +156,10 @@ fn convert<T: Fx>(op: u8, r: &mut Input) {
         }
         // The inverse gives the input back.
         let (back, inv): (Convert<T>, usize) = match name {
-            "to_unity" => (T::from_unity, 27),
-            "to_unity_shader" => (T::from_unity_shader, 27),
-            "to_threejs" => (T::from_threejs, 27),
-            "to_filament" => (T::from_filament, 27),
+            "to_unity" => (T::c_from_unity, 27),
+            "to_unity_shader" => (T::c_from_unity_shader, 27),
+            "to_threejs" => (T::c_from_threejs, 27),
+            "to_filament" => (T::c_from_filament, 27),
             _ => return,
         };
         let mut b = vec![T::ZERO; inv];
@@ -241,7 +200,7 @@ fn energies_kept<T: F>(lmax: u32, a: &[T], b: &[T], what: &str) {
     }
 }
 
-fn remap_axes<T: Fx>(r: &mut Input) {
+fn remap_axes<T: FormatsFfi>(r: &mut Input) {
     let lmax = r.lmax(12, LMAX_SPECIALS);
     let n = count(lmax);
     // A signed permutation, or arbitrary values.
@@ -283,7 +242,7 @@ fn remap_axes<T: Fx>(r: &mut Input) {
         e.value(!finite(&input.initial()[..n]), SPHARM_ERR_NON_FINITE);
     }
     let st = unsafe {
-        T::remap_axes(
+        T::c_remap_axes(
             lmax,
             raw_ptr(map_kind, &mut map_store),
             input.cptr(),
@@ -303,7 +262,7 @@ fn remap_axes<T: Fx>(r: &mut Input) {
     }
 }
 
-fn fixed_remap<T: Fx>(r: &mut Input, z_to_y: bool) {
+fn fixed_remap<T: FormatsFfi>(r: &mut Input, z_to_y: bool) {
     let lmax = r.lmax(12, LMAX_SPECIALS);
     let n = count(lmax);
     let mut input = r.input::<T>(n.unwrap_or(4));
@@ -326,9 +285,9 @@ fn fixed_remap<T: Fx>(r: &mut Input, z_to_y: bool) {
         unsafe fn(u32, *const T, *mut T, usize) -> i32,
         unsafe fn(u32, *const T, *mut T, usize) -> i32,
     ) = if z_to_y {
-        (T::z_up_to_y_up, T::y_up_to_z_up)
+        (T::c_z_up_to_y_up, T::c_y_up_to_z_up)
     } else {
-        (T::y_up_to_z_up, T::z_up_to_y_up)
+        (T::c_y_up_to_z_up, T::c_z_up_to_y_up)
     };
     let st = unsafe { f(lmax, input.cptr(), out.ptr(), input.dlen()) };
     let n = n.unwrap_or(0);
@@ -357,7 +316,7 @@ fn fixed_remap<T: Fx>(r: &mut Input, z_to_y: bool) {
 // The streaming accumulator
 // ---------------------------------------------------------------------------------------
 
-fn accumulator_len<T: Fx>(r: &mut Input) {
+fn accumulator_len<T: FormatsFfi>(r: &mut Input) {
     let lmax = r.lmax(40, LMAX_SPECIALS);
     let channels = r.count(8, HUGE_COUNTS);
     let k = kind(r);
@@ -380,7 +339,7 @@ fn accumulator_len<T: Fx>(r: &mut Input) {
     }
 }
 
-fn accumulate<T: Fx>(r: &mut Input) {
+fn accumulate<T: FormatsFfi>(r: &mut Input) {
     let lmax = r.lmax(8, LMAX_SPECIALS);
     let channels = r.count(4, HUGE_COUNTS);
     let len = state_len(lmax, channels);
@@ -405,7 +364,7 @@ fn accumulate<T: Fx>(r: &mut Input) {
         e.value(!finite(value.initial()), SPHARM_ERR_NON_FINITE);
     }
     let st = unsafe {
-        T::accumulate(
+        T::c_accumulate(
             lmax,
             dir.cptr(),
             value.cptr(),
@@ -434,7 +393,7 @@ fn accumulate<T: Fx>(r: &mut Input) {
     }
 }
 
-fn finish<T: Fx>(r: &mut Input) {
+fn finish<T: FormatsFfi>(r: &mut Input) {
     let lmax = r.lmax(8, LMAX_SPECIALS);
     let channels = r.count(3, HUGE_COUNTS);
     let norm = (r.u8() % 6) as i32 - 1;
@@ -498,7 +457,7 @@ fn finish<T: Fx>(r: &mut Input) {
         e.value(true, SPHARM_ERR_DOMAIN);
     }
     let st = unsafe {
-        T::accumulate_finish(
+        T::c_accumulate_finish(
             lmax,
             channels,
             norm,
@@ -568,12 +527,12 @@ fn merge(r: &mut Input) {
 
 type ErrorFn<T> = unsafe fn(u32, *const T, usize, u32, *mut T) -> i32;
 
-fn error<T: Fx>(r: &mut Input, which: u8) {
+fn error<T: FormatsFfi>(r: &mut Input, which: u8) {
     let which = (which + 2 * (r.u8() & 1)) % 3;
     let (name, f): (&str, ErrorFn<T>) = match which {
-        0 => ("irradiance_rms_error", T::irradiance_rms_error),
-        1 => ("radiance_rms_error", T::radiance_rms_error),
-        _ => ("irradiance_error_bound", T::irradiance_error_bound),
+        0 => ("irradiance_rms_error", T::c_irradiance_rms_error),
+        1 => ("radiance_rms_error", T::c_radiance_rms_error),
+        _ => ("irradiance_error_bound", T::c_irradiance_error_bound),
     };
     let lmax = r.lmax(24, LMAX_SPECIALS);
     let n = count(lmax);
@@ -614,7 +573,7 @@ fn error<T: Fx>(r: &mut Input, which: u8) {
             let mut rms = T::ZERO;
             let n = n.unwrap();
             let st = unsafe {
-                T::irradiance_rms_error(lmax, light.data().as_ptr(), n, band_limit, &mut rms)
+                T::c_irradiance_rms_error(lmax, light.data().as_ptr(), n, band_limit, &mut rms)
             };
             if st == SPHARM_OK {
                 assert!(
@@ -626,7 +585,7 @@ fn error<T: Fx>(r: &mut Input, which: u8) {
     }
 }
 
-fn bands<T: Fx>(r: &mut Input) {
+fn bands<T: FormatsFfi>(r: &mut Input) {
     let lmax = r.lmax(16, LMAX_SPECIALS);
     let channels = r.count(3, HUGE_COUNTS);
     let n = count(lmax);
@@ -680,7 +639,7 @@ fn bands<T: Fx>(r: &mut Input) {
         e.value(tol.is_finite() && too_big, SPHARM_ERR_OVERFLOW);
     }
     let st = unsafe {
-        T::bands_for_tolerance(
+        T::c_irradiance_bands_for_tolerance(
             lmax,
             light.cptr(),
             light.dlen(),
@@ -707,9 +666,9 @@ fn bands<T: Fx>(r: &mut Input) {
         let mut err = T::ZERO;
         let st = unsafe {
             if pw == 1 {
-                T::irradiance_error_bound(lmax, light.data().as_ptr(), n, l, &mut err)
+                T::c_irradiance_error_bound(lmax, light.data().as_ptr(), n, l, &mut err)
             } else {
-                T::irradiance_rms_error(lmax, light.data().as_ptr(), n, l, &mut err)
+                T::c_irradiance_rms_error(lmax, light.data().as_ptr(), n, l, &mut err)
             }
         };
         assert_eq!(st, SPHARM_OK);

@@ -62,7 +62,7 @@ fn irradiance<T: F>(r: &mut Input) {
     if let Some(c) = dir_error(normal.initial()) {
         e.value(true, c);
     }
-    let st = unsafe { T::irradiance(lmax, light.cptr(), light.dlen(), normal.cptr(), out.ptr()) };
+    let st = unsafe { T::c_irradiance(lmax, light.cptr(), light.dlen(), normal.cptr(), out.ptr()) };
     if e.check(st, &[&light, &normal], &[(&out, 1)]) && moderate(&light.data()[..n.unwrap()], 1e6) {
         assert!(out.data()[0].is_finite(), "irradiance: {:?}", out.data());
     }
@@ -95,7 +95,7 @@ fn irradiance_batch<T: F>(r: &mut Input) {
         e.value(true, c);
     }
     let st = unsafe {
-        T::irradiance_batch(
+        T::c_irradiance_batch(
             lmax,
             light.cptr(),
             light.dlen(),
@@ -125,7 +125,7 @@ fn irradiance_l2_rgb<T: F>(r: &mut Input) {
         &[&light, &normal, &out],
     );
     e.unchecked();
-    let st = unsafe { T::irradiance_l2_rgb(light.cptr(), normal.cptr(), out.ptr()) };
+    let st = unsafe { T::c_irradiance_l2_rgb(light.cptr(), normal.cptr(), out.ptr()) };
     if e.check(st, &[&light, &normal], &[(&out, 3)])
         && ((moderate(light.data(), 1e6) && moderate(normal.data(), 1e3))
             || (moderate(light.data(), T::FAST_PATH_MAX) && moderate(normal.data(), 1.0)))
@@ -151,7 +151,7 @@ fn irradiance_l2_rgb_batch<T: F>(r: &mut Input) {
     );
     e.unchecked();
     let st = unsafe {
-        T::irradiance_l2_rgb_batch(
+        T::c_irradiance_l2_rgb_batch(
             light.cptr(),
             normals.cptr(),
             count_normals,
@@ -234,9 +234,9 @@ fn project_light<T: F>(which: u8, r: &mut Input) {
     }
     let st = unsafe {
         match which {
-            0 => T::project_directional(lmax, dir.cptr(), v[0], coeffs.ptr(), coeffs.dlen()),
-            1 => T::project_cone(lmax, dir.cptr(), v[0], v[1], coeffs.ptr(), coeffs.dlen()),
-            2 => T::project_sphere_light(
+            0 => T::c_project_directional(lmax, dir.cptr(), v[0], coeffs.ptr(), coeffs.dlen()),
+            1 => T::c_project_cone(lmax, dir.cptr(), v[0], v[1], coeffs.ptr(), coeffs.dlen()),
+            2 => T::c_project_sphere_light(
                 lmax,
                 dir.cptr(),
                 v[0],
@@ -245,7 +245,7 @@ fn project_light<T: F>(which: u8, r: &mut Input) {
                 coeffs.ptr(),
                 coeffs.dlen(),
             ),
-            _ => T::project_hemisphere(lmax, dir.cptr(), v[0], v[1], coeffs.ptr(), coeffs.dlen()),
+            _ => T::c_project_hemisphere(lmax, dir.cptr(), v[0], v[1], coeffs.ptr(), coeffs.dlen()),
         }
     };
     let n = n.unwrap_or(0);
@@ -281,7 +281,7 @@ fn zonal_coeffs<T: F>(r: &mut Input) {
     // The kernel is called once per node to check (lmax + 64 nodes), then once more per
     // node to accumulate.
     let nodes = lmax as usize + 64;
-    let st = unsafe { T::zonal_coeffs(lmax, k, ctx_ptr, out.ptr(), out.dlen()) };
+    let st = unsafe { T::c_zonal_coeffs(lmax, k, ctx_ptr, out.ptr(), out.dlen()) };
     let bad_first = ctx.bad_calls.iter().any(|&c| c < nodes);
     let bad_second = ctx.bad_calls.iter().any(|&c| c >= nodes);
     e.value(bad_first || bad_second, SPHARM_ERR_CALLBACK);
@@ -355,7 +355,7 @@ fn convolve_or_apply<T: F>(r: &mut Input, convolve: bool) {
     }
     let st = unsafe {
         if convolve {
-            T::convolve(
+            T::c_convolve(
                 lmax,
                 coeffs.ptr(),
                 coeffs.dlen(),
@@ -363,7 +363,7 @@ fn convolve_or_apply<T: F>(r: &mut Input, convolve: bool) {
                 kernel.dlen(),
             )
         } else {
-            T::apply_window(
+            T::c_apply_window(
                 lmax,
                 coeffs.ptr(),
                 coeffs.dlen(),
@@ -418,9 +418,9 @@ fn window<T: F>(r: &mut Input) {
     }
     let st = unsafe {
         match which {
-            0 => T::hann_window(lmax, cutoff, out.ptr(), out.dlen()),
-            1 => T::lanczos_window(lmax, cutoff, out.ptr(), out.dlen()),
-            _ => T::cesaro_window(lmax, cutoff, delta, out.ptr(), out.dlen()),
+            0 => T::c_hann_window(lmax, cutoff, out.ptr(), out.dlen()),
+            1 => T::c_lanczos_window(lmax, cutoff, out.ptr(), out.dlen()),
+            _ => T::c_cesaro_window(lmax, cutoff, delta, out.ptr(), out.dlen()),
         }
     };
     if e.check(st, &[], &[(&out, lmax as usize + 1)]) {
@@ -438,7 +438,7 @@ fn non_negative_window<T: F>(r: &mut Input) {
     );
     e.length(lmax > 256, SPHARM_ERR_LMAX_TOO_LARGE);
     e.length(out.dlen() <= lmax as usize, SPHARM_ERR_BUFFER_TOO_SMALL);
-    let st = unsafe { T::non_negative_delta_window(lmax, out.ptr(), out.dlen()) };
+    let st = unsafe { T::c_non_negative_delta_window(lmax, out.ptr(), out.dlen()) };
     if e.check(st, &[], &[(&out, lmax as usize + 1)]) {
         check_window(&out.data()[..=lmax as usize], "non_negative_delta_window");
     }
@@ -456,9 +456,9 @@ fn pack<T: F>(r: &mut Input) {
     e.unchecked();
     let st = unsafe {
         if mat {
-            T::pack_mat4x3(light.cptr(), out.ptr())
+            T::c_pack_mat4x3(light.cptr(), out.ptr())
         } else {
-            T::pack_vec4x7(light.cptr(), out.ptr())
+            T::c_pack_vec4x7(light.cptr(), out.ptr())
         }
     };
     // Finite below the documented magnitude, 1e300 (1e36 for f32).
@@ -483,7 +483,7 @@ fn project_ambient<T: F>(r: &mut Input) {
         SPHARM_ERR_BUFFER_TOO_SMALL,
     );
     e.value(!radiance.is_finite(), SPHARM_ERR_NON_FINITE);
-    let st = unsafe { T::project_ambient(lmax, radiance, coeffs.ptr(), coeffs.dlen()) };
+    let st = unsafe { T::c_project_ambient(lmax, radiance, coeffs.ptr(), coeffs.dlen()) };
     // Only L_00 may change.
     if e.check(st, &[], &[(&coeffs, 1)])
         && moderate(&coeffs.initial()[..1], 1e6)

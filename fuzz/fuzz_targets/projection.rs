@@ -66,7 +66,7 @@ fn project_fn<T: F>(r: &mut Input) {
         SPHARM_ERR_BUFFER_TOO_SMALL,
     );
     e.value(nodes == 0 || nodes > 1 << 24, SPHARM_ERR_DOMAIN);
-    let st = unsafe { T::project_fn(lmax, nodes, f, ctx_ptr, out.ptr(), out.dlen()) };
+    let st = unsafe { T::c_project_fn(lmax, nodes, f, ctx_ptr, out.ptr(), out.dlen()) };
     let per_pass = (2 * nodes as usize).saturating_mul(nodes as usize);
     e.value(!ctx.bad_calls.is_empty(), SPHARM_ERR_CALLBACK);
     // Garbage after the checking pass may leave out partly written: documented.
@@ -139,7 +139,7 @@ fn project_samples<T: F>(r: &mut Input) {
         );
     }
     let st = unsafe {
-        T::project_samples(
+        T::c_project_samples(
             lmax,
             dirs.cptr(),
             values.cptr(),
@@ -217,7 +217,7 @@ fn project_equirect<T: F>(r: &mut Input) {
         e.value(!finite(px.initial()), SPHARM_ERR_NON_FINITE);
     }
     let st =
-        unsafe { T::project_equirect(lmax, w, h, px.cptr(), c as usize, out.ptr(), out.dlen()) };
+        unsafe { T::c_project_equirect(lmax, w, h, px.cptr(), c as usize, out.ptr(), out.dlen()) };
     let needed = needed.unwrap_or(0);
     if e.check(st, &[&px], &[(&out, needed)]) && moderate(px.data(), 1e6) {
         assert!(finite(&out.data()[..needed]), "{:?}", &out.data()[..needed]);
@@ -255,7 +255,7 @@ fn project_cubemap<T: F>(r: &mut Input) {
     if !bad_image && texels.is_some_and(|k| k <= px.len) {
         e.value(!finite(px.initial()), SPHARM_ERR_NON_FINITE);
     }
-    let st = unsafe { T::project_cubemap(lmax, s, px.cptr(), c as usize, out.ptr(), out.dlen()) };
+    let st = unsafe { T::c_project_cubemap(lmax, s, px.cptr(), c as usize, out.ptr(), out.dlen()) };
     let needed = needed.unwrap_or(0);
     if e.check(st, &[&px], &[(&out, needed)]) && moderate(px.data(), 1e6) {
         assert!(finite(&out.data()[..needed]), "{:?}", &out.data()[..needed]);

@@ -14,18 +14,18 @@ use common::*;
 use libfuzzer_sys::fuzz_target;
 
 /// These exports, as an extension of the common trait (so common/mod.rs stays as it is).
-macro_rules! ext {
-    ($( $name:ident ( $($arg:ident : $ty:ty),* $(,)? ) => $f64:ident, $f32:ident; )*) => {
-        trait R: F {
+macro_rules! ffi_ext {
+    ($trait:ident { $( $name:ident ( $($arg:ident : $ty:ty),* $(,)? ) => $f64:ident, $f32:ident; )* }) => {
+        trait $trait: F {
             $( #[allow(clippy::too_many_arguments)] unsafe fn $name($($arg: $ty),*) -> i32; )*
         }
-        impl R for f64 {
+        impl $trait for f64 {
             $( unsafe fn $name($($arg: $ty),*) -> i32 {
                 // SAFETY: forwarded; every caller passes buffers as the export's # Safety asks.
                 unsafe { $f64($($arg),*) }
             } )*
         }
-        impl R for f32 {
+        impl $trait for f32 {
             $( unsafe fn $name($($arg: $ty),*) -> i32 {
                 // SAFETY: as above.
                 unsafe { $f32($($arg),*) }
@@ -34,42 +34,7 @@ macro_rules! ext {
     };
 }
 
-ext! {
-    eval_gradient(lmax: u32, dir: *const Self, out: *mut Self, out_len: usize, grad: *mut Self,
-        grad_len: usize)
-        => spharm_eval_gradient_f64, spharm_eval_gradient_f32;
-    eval_l2_gradient(dir: *const Self, out: *mut Self, grad: *mut Self)
-        => spharm_eval_l2_gradient_f64, spharm_eval_l2_gradient_f32;
-    solid_gradient(lmax: u32, dir: *const Self, out: *mut Self, out_len: usize, grad: *mut Self,
-        grad_len: usize)
-        => spharm_solid_gradient_f64, spharm_solid_gradient_f32;
-    minimum(lmax: u32, coeffs: *const Self, coeffs_len: usize, out_value: *mut Self,
-        out_dir: *mut Self)
-        => spharm_minimum_f64, spharm_minimum_f32;
-    maximum(lmax: u32, coeffs: *const Self, coeffs_len: usize, out_value: *mut Self,
-        out_dir: *mut Self)
-        => spharm_maximum_f64, spharm_maximum_f32;
-    non_negative_window(lmax: u32, coeffs: *const Self, coeffs_len: usize, floor: Self,
-        window: *mut Self, window_len: usize, out_delta: *mut Self)
-        => spharm_non_negative_window_f64, spharm_non_negative_window_f32;
-    geomerics_irradiance(l1: *const Self, n: *const Self, out: *mut Self)
-        => spharm_geomerics_irradiance_f64, spharm_geomerics_irradiance_f32;
-    geomerics_radiance(l1: *const Self, dir: *const Self, out: *mut Self)
-        => spharm_geomerics_radiance_f64, spharm_geomerics_radiance_f32;
-    zh3_fit(light: *const Self, out_l1: *mut Self, out_zonal: *mut Self, out_axis: *mut Self)
-        => spharm_zh3_fit_f64, spharm_zh3_fit_f32;
-    zh3_fit_rgb(light: *const Self, weights: *const Self, out_l1: *mut Self,
-        out_zonal: *mut Self, out_axis: *mut Self)
-        => spharm_zh3_fit_rgb_f64, spharm_zh3_fit_rgb_f32;
-    zh3_eval(l1: *const Self, zonal: Self, axis: *const Self, dir: *const Self, out: *mut Self)
-        => spharm_zh3_eval_f64, spharm_zh3_eval_f32;
-    zh3_irradiance(l1: *const Self, zonal: Self, axis: *const Self, n: *const Self,
-        out: *mut Self)
-        => spharm_zh3_irradiance_f64, spharm_zh3_irradiance_f32;
-    dominant_light(lmax: u32, light: *const Self, light_len: usize, weights: *const Self,
-        out_dir: *mut Self, out_rgb: *mut Self)
-        => spharm_dominant_light_f64, spharm_dominant_light_f32;
-}
+include!("../../capi/src/ffi/tests/table/reconstruct.rs");
 
 const LMAX_SPECIALS: &[u32] = &[65535, 65536, 1 << 20, u32::MAX, 4096];
 /// Past the extremum limit (64) but below the library's: refused before any search.
@@ -88,7 +53,7 @@ fuzz_target!(|data: &[u8]| {
     }
 });
 
-fn run<T: R>(op: u8, r: &mut Input) {
+fn run<T: Reconstruct>(op: u8, r: &mut Input) {
     match op % 13 {
         0 => gradient::<T>(r, false),
         1 => gradient::<T>(r, true),
@@ -124,7 +89,7 @@ fn is_unit<T: F>(v: &[T]) -> bool {
     (norm(&f64s(v)) - 1.0).abs() <= 8.0 * (T::SLACK - 1.0)
 }
 
-fn gradient<T: R>(r: &mut Input, solid: bool) {
+fn gradient<T: Reconstruct>(r: &mut Input, solid: bool) {
     let lmax = r.lmax(40, LMAX_SPECIALS);
     let n = count(lmax);
     let n3 = n.map(|n| 3 * n);
@@ -162,7 +127,7 @@ fn gradient<T: R>(r: &mut Input, solid: bool) {
     }
     let st = unsafe {
         if solid {
-            T::solid_gradient(
+            T::c_solid_gradient(
                 lmax,
                 dir.cptr(),
                 out.ptr(),
@@ -171,7 +136,7 @@ fn gradient<T: R>(r: &mut Input, solid: bool) {
                 grad.dlen(),
             )
         } else {
-            T::eval_gradient(
+            T::c_eval_gradient(
                 lmax,
                 dir.cptr(),
                 out.ptr(),
@@ -210,7 +175,7 @@ fn gradient<T: R>(r: &mut Input, solid: bool) {
     // huge ones, e.g. (MAX, MAX, 0): known, see capi/src/ffi/tests/reconstruct.rs.)
 }
 
-fn l2_gradient<T: R>(r: &mut Input) {
+fn l2_gradient<T: Reconstruct>(r: &mut Input) {
     let mut dir = r.fixed_input::<T>(3);
     let mut out = r.fixed_output::<T>(9);
     let mut grad = r.fixed_output::<T>(27);
@@ -219,7 +184,7 @@ fn l2_gradient<T: R>(r: &mut Input) {
         &[&dir, &out, &grad],
     );
     e.unchecked();
-    let st = unsafe { T::eval_l2_gradient(dir.cptr(), out.ptr(), grad.ptr()) };
+    let st = unsafe { T::c_eval_l2_gradient(dir.cptr(), out.ptr(), grad.ptr()) };
     if e.check(st, &[&dir], &[(&out, 9), (&grad, 27)]) && moderate(dir.initial(), 1e3) {
         assert!(
             finite(out.data()) && finite(grad.data()),
@@ -243,7 +208,7 @@ fn sup_bound(lmax: u32, c: &[f64]) -> f64 {
         .sum()
 }
 
-fn extremum<T: R>(r: &mut Input, max: bool) {
+fn extremum<T: Reconstruct>(r: &mut Input, max: bool) {
     let lmax = r.lmax(4, SEARCH_SPECIALS);
     let n = count(lmax);
     let mut coeffs = r.input::<T>(n.unwrap_or(4));
@@ -264,9 +229,9 @@ fn extremum<T: R>(r: &mut Input, max: bool) {
     }
     let st = unsafe {
         if max {
-            T::maximum(lmax, coeffs.cptr(), coeffs.dlen(), value.ptr(), dir.ptr())
+            T::c_maximum(lmax, coeffs.cptr(), coeffs.dlen(), value.ptr(), dir.ptr())
         } else {
-            T::minimum(lmax, coeffs.cptr(), coeffs.dlen(), value.ptr(), dir.ptr())
+            T::c_minimum(lmax, coeffs.cptr(), coeffs.dlen(), value.ptr(), dir.ptr())
         }
     };
     let k = n.unwrap_or(0);
@@ -307,7 +272,7 @@ fn extremum<T: R>(r: &mut Input, max: bool) {
     }
 }
 
-fn window<T: R>(r: &mut Input) {
+fn window<T: Reconstruct>(r: &mut Input) {
     // Mostly the exact path (lmax <= 2); a search costs some 70 extremum searches.
     let lmax = match r.u8() {
         0..=199 => r.u8() as u32 % 3,
@@ -346,7 +311,7 @@ fn window<T: R>(r: &mut Input) {
         }
     }
     let st = unsafe {
-        T::non_negative_window(
+        T::c_non_negative_window(
             lmax,
             coeffs.cptr(),
             coeffs.dlen(),
@@ -397,7 +362,7 @@ fn c_pad(c: &[f64], lmax: u32) -> Vec<f64> {
     v
 }
 
-fn geomerics<T: R>(r: &mut Input, radiance: bool) {
+fn geomerics<T: Reconstruct>(r: &mut Input, radiance: bool) {
     let mut l1 = r.fixed_input::<T>(4);
     let mut dir = r.fixed_input::<T>(3);
     let mut out = r.fixed_output::<T>(1);
@@ -413,9 +378,9 @@ fn geomerics<T: R>(r: &mut Input, radiance: bool) {
     }
     let st = unsafe {
         if radiance {
-            T::geomerics_radiance(l1.cptr(), dir.cptr(), out.ptr())
+            T::c_geomerics_radiance(l1.cptr(), dir.cptr(), out.ptr())
         } else {
-            T::geomerics_irradiance(l1.cptr(), dir.cptr(), out.ptr())
+            T::c_geomerics_irradiance(l1.cptr(), dir.cptr(), out.ptr())
         }
     };
     if !e.check(st, &[&l1, &dir], &[(&out, 1)]) {
@@ -432,7 +397,7 @@ fn geomerics<T: R>(r: &mut Input, radiance: bool) {
     );
 }
 
-fn zh3_fit<T: R>(r: &mut Input) {
+fn zh3_fit<T: Reconstruct>(r: &mut Input) {
     let mut light = r.fixed_input::<T>(9);
     let mut l1 = r.fixed_output::<T>(4);
     let mut zonal = r.fixed_output::<T>(1);
@@ -442,7 +407,7 @@ fn zh3_fit<T: R>(r: &mut Input) {
         &[&light, &l1, &zonal, &axis],
     );
     e.value(!finite(light.initial()), SPHARM_ERR_NON_FINITE);
-    let st = unsafe { T::zh3_fit(light.cptr(), l1.ptr(), zonal.ptr(), axis.ptr()) };
+    let st = unsafe { T::c_zh3_fit(light.cptr(), l1.ptr(), zonal.ptr(), axis.ptr()) };
     if !e.check(st, &[&light], &[(&l1, 4), (&zonal, 1), (&axis, 3)]) {
         return;
     }
@@ -463,7 +428,7 @@ fn zh3_fit<T: R>(r: &mut Input) {
     }
 }
 
-fn zh3_fit_rgb<T: R>(r: &mut Input) {
+fn zh3_fit_rgb<T: Reconstruct>(r: &mut Input) {
     let mut light = r.fixed_input::<T>(27);
     let mut weights = r.fixed_input::<T>(3);
     let mut l1 = r.fixed_output::<T>(12);
@@ -478,7 +443,7 @@ fn zh3_fit_rgb<T: R>(r: &mut Input) {
         SPHARM_ERR_NON_FINITE,
     );
     let st = unsafe {
-        T::zh3_fit_rgb(
+        T::c_zh3_fit_rgb(
             light.cptr(),
             weights.cptr(),
             l1.ptr(),
@@ -513,7 +478,7 @@ fn zh3_fit_rgb<T: R>(r: &mut Input) {
     }
 }
 
-fn zh3_eval<T: R>(r: &mut Input, irradiance: bool) {
+fn zh3_eval<T: Reconstruct>(r: &mut Input, irradiance: bool) {
     let mut l1 = r.fixed_input::<T>(4);
     let zonal: T = if r.bool() { r.real() } else { r.moderate() };
     let mut axis = r.fixed_input::<T>(3);
@@ -537,9 +502,9 @@ fn zh3_eval<T: R>(r: &mut Input, irradiance: bool) {
     }
     let st = unsafe {
         if irradiance {
-            T::zh3_irradiance(l1.cptr(), zonal, axis.cptr(), dir.cptr(), out.ptr())
+            T::c_zh3_irradiance(l1.cptr(), zonal, axis.cptr(), dir.cptr(), out.ptr())
         } else {
-            T::zh3_eval(l1.cptr(), zonal, axis.cptr(), dir.cptr(), out.ptr())
+            T::c_zh3_eval(l1.cptr(), zonal, axis.cptr(), dir.cptr(), out.ptr())
         }
     };
     if !e.check(st, &[&l1, &axis, &dir], &[(&out, 1)]) {
@@ -575,7 +540,7 @@ fn zh3_eval<T: R>(r: &mut Input, irradiance: bool) {
     );
 }
 
-fn dominant<T: R>(r: &mut Input) {
+fn dominant<T: Reconstruct>(r: &mut Input) {
     let lmax = r.lmax(8, LMAX_SPECIALS);
     let n = count(lmax);
     let mut light = r.input::<T>(n.map_or(4, |n| 3 * n));
@@ -616,7 +581,7 @@ fn dominant<T: R>(r: &mut Input) {
         }
     }
     let st = unsafe {
-        T::dominant_light(
+        T::c_dominant_light(
             lmax,
             light.cptr(),
             light.dlen(),
