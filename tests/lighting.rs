@@ -350,3 +350,63 @@ fn large_f32_equirect_matches_f64() {
         assert_close!(a32[k], a64[k], 1e-6 * norm, "k = {k}");
     }
 }
+
+// Irradiance is E(n) = sum_{l,m} A_hat_l L_lm Y_lm(n). At many normals, and at one, it
+// equals that sum formed in f64 from `eval`'s basis and `lambert`'s factors, at every band
+// limit the lane kernels serve and past it: normals of every length, at and near the poles,
+// beyond the polar switch, in batches whose length is no multiple of the lanes.
+#[test]
+fn irradiance_batch_is_the_lambert_weighted_basis_sum() {
+    fn case<T: spharm::Real + Into<f64>>(rng: &mut Rng, lmax: usize, tol: f64) {
+        let n = (lmax + 1) * (lmax + 1);
+        let light: Vec<T> = (0..n).map(|_| T::from_f64(rng.range(-1.0, 1.0))).collect();
+        let mut normals: Vec<[T; 3]> = support::special_directions()
+            .into_iter()
+            .map(|d| d.map(T::from_f64))
+            .collect();
+        for i in 0..37 {
+            let u = rng.unit();
+            // Lengths from 1e-30 to 1e30, some beyond the polar switch (|z| near 1).
+            let s = [1.0, 1e-30, 3.5, 1e30, 0.25][i % 5];
+            let d = if i % 3 == 0 {
+                [u[0] * 0.05, u[1] * 0.05, u[2].signum()]
+            } else {
+                u
+            };
+            normals.push(d.map(|c| T::from_f64(c * s)));
+        }
+        for count in [normals.len(), 1, 5, 9] {
+            let normals = &normals[..count];
+            let mut out = vec![T::ZERO; count];
+            spharm::irradiance::eval_batch(lmax, &light, normals, &mut out).unwrap();
+            for (i, &d) in normals.iter().enumerate() {
+                let mut y = vec![T::ZERO; n];
+                spharm::eval(lmax, d, &mut y).unwrap();
+                let (mut e, mut scale) = (0.0f64, 0.0f64);
+                for l in 0..=lmax {
+                    let a = spharm::irradiance::lambert::<f64>(l).unwrap();
+                    for k in l * l..(l + 1) * (l + 1) {
+                        let term = a * light[k].into() * y[k].into();
+                        e += term;
+                        scale += term.abs();
+                    }
+                }
+                let one = spharm::irradiance(lmax, &light, d).unwrap();
+                for (what, got) in [("batch", out[i]), ("one", one)] {
+                    let got: f64 = got.into();
+                    assert!(
+                        (got - e).abs() <= tol * scale.max(1.0),
+                        "{} lmax {lmax} {what} normal {i} {:?}: {got} against {e}",
+                        core::any::type_name::<T>(),
+                        d.map(|c| c.into())
+                    );
+                }
+            }
+        }
+    }
+    let mut rng = Rng::new(71);
+    for lmax in (0..=12).chain([15, 16, 20, 31, 32, 33, 40]) {
+        case::<f64>(&mut rng, lmax, 1e-14);
+        case::<f32>(&mut rng, lmax, 2e-6);
+    }
+}

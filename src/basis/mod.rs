@@ -157,11 +157,15 @@ fn one_lane<T: Real, S: Slot<T>>(lmax: usize, dir: [T; 3], out: &mut [S]) {
                     let mut t = Tile::<Simd<T, 1>, { ($l + 1) * ($l + 1) }, { 2 * ($l + 1) }>::new(
                         Simd([T::ZERO]),
                     );
-                    tile::tile_rows($l, form, &lanes, &mut t, &mut rows, 1);
+                    let n = ($l + 1) * ($l + 1);
+                    let mut sink = tile::Rows { rows: &mut rows, n, count: 1 };
+                    tile::tile_rows($l, form, &lanes, &mut t, &mut sink);
                 })*
                 _ => {
                     let mut t = Tile::<Simd<T, 1>>::new(Simd([T::ZERO]));
-                    tile::tile_rows(lmax, form, &lanes, &mut t, &mut rows, 1);
+                    let n = (lmax + 1) * (lmax + 1);
+                    let mut sink = tile::Rows { rows: &mut rows, n, count: 1 };
+                    tile::tile_rows(lmax, form, &lanes, &mut t, &mut sink);
                 }
             }
         };

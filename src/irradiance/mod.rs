@@ -20,7 +20,9 @@ use crate::basis::normalize;
 use crate::basis::recurrence::real_basis_with;
 use crate::error::{Error, prefix, prefix_mut};
 use crate::index::checked_count;
-use crate::kernels::l2::LAMBERT_L2;
+use crate::kernels::l2::{self, LAMBERT_L2, Slot};
+use crate::kernels::lane::Simd;
+use crate::kernels::tile::{self, Dot, Form, SMALL_LMAX, SmallTile, TILE_LMAX, TILED, Tile};
 use crate::real::Real;
 
 /// `A_hat_l` in f64 from the closed form MATH.md (35):
@@ -59,7 +61,7 @@ static LAMBERT_TABLE: [f64; LAMBERT_TABLE_LEN] = {
 };
 
 /// `A_hat_l` without checks: the table for `l <= 32`, the `O(l)` closed form beyond.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn lambert_unchecked<T: Real>(l: usize) -> T {
     T::from_f64(match LAMBERT_TABLE.get(l) {
         Some(&a) => a,
@@ -69,7 +71,7 @@ fn lambert_unchecked<T: Real>(l: usize) -> T {
 
 /// `A_hat_l Y_k(n)` for the nine l <= 2 coefficients at a unit normal: the closed-form
 /// basis times constants of `T` (no table look-up, no conversion from f64 at run time).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn lambert_basis_l2<T: Real>(normal: [T; 3]) -> [T; 9] {
     const A0: f64 = LAMBERT_L2[0];
     const A1: f64 = LAMBERT_L2[1];
@@ -147,26 +149,92 @@ pub fn eval<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> Result<T, Erro
     let Some(lmax) = contributing_lmax(lmax, light) else {
         return Ok(T::ZERO);
     };
-    let mut e = T::ZERO;
-    match lmax {
-        0..=2 => {
-            let n = (lmax + 1) * (lmax + 1);
-            for (&lk, &ay) in light.iter().zip(&lambert_basis_l2(normal)).take(n) {
-                e += lk * ay;
-            }
+    crate::range::finite(one_normal(lmax, light, normal))
+}
+
+/// The irradiance at a unit normal for `lmax = contributing_lmax(..)`: the closed form for
+/// `lmax <= 2`, on [`TILED`] targets the one-lane tile of `kernels::tile` with the Lambert
+/// factors folded into the coefficients (`w_k = A_hat_l L_k`, zero for odd `l >= 3`),
+/// else, and near the poles, the recurrence summed as it is produced.
+#[inline(never)]
+fn one_normal<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> T {
+    if lmax <= 2 {
+        let n = (lmax + 1) * (lmax + 1);
+        let mut e = T::ZERO;
+        for (&lk, &ay) in light.iter().zip(&lambert_basis_l2(normal)).take(n) {
+            e += lk * ay;
         }
-        _ => {
-            let mut lambert = LambertCursor::default();
-            real_basis_with(lmax, normal, |l, k, y| {
-                if l < 3 || l % 2 == 0 {
-                    if let Some(&lk) = light.get(k) {
-                        e += T::from_f64(lambert.at(l)) * lk * y;
+        return e;
+    }
+    if TILED && lmax <= TILE_LMAX {
+        let [x, y, z] = normal;
+        let rho2 = x * x + y * y;
+        if rho2 >= tile::pole_threshold::<T>(lmax) {
+            let form = if z.abs() > T::POLE_X {
+                Form::Polar
+            } else {
+                Form::Standard
+            };
+            let lanes = [Simd([x]), Simd([y]), Simd([z])];
+            macro_rules! exact {
+                ($($l:literal)*) => {
+                    match lmax {
+                        $($l => {
+                            let mut w = [T::ZERO; ($l + 1) * ($l + 1)];
+                            fold($l, light, &mut w);
+                            let mut t = Tile::<Simd<T, 1>, { ($l + 1) * ($l + 1) }, { 2 * ($l + 1) }>::new(
+                                Simd([T::ZERO]),
+                            );
+                            let mut dot = Dot::new(&w);
+                            tile::tile_rows($l, form, &lanes, &mut t, &mut dot);
+                            return dot.sum().0[0];
+                        })*
+                        _ => {
+                            let mut w = [T::ZERO; (TILE_LMAX + 1) * (TILE_LMAX + 1)];
+                            fold(lmax, light, &mut w);
+                            let mut t = Tile::<Simd<T, 1>>::new(Simd([T::ZERO]));
+                            let mut dot = Dot::new(&w);
+                            tile::tile_rows(lmax, form, &lanes, &mut t, &mut dot);
+                            return dot.sum().0[0];
+                        }
                     }
-                }
-            });
+                };
+            }
+            exact!(3 4 5 6 7 8 9 10);
         }
     }
-    crate::range::finite(e)
+    recurrence_sum(lmax, light, normal)
+}
+
+/// `w_k = A_hat_l L_k` for the bands `l <= 2` and the even bands of `0..=lmax`, zero for
+/// the odd bands `l >= 3` (the product rounded once, as the summing recurrence forms it).
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn fold<T: Real>(lmax: usize, light: &[T], w: &mut [T]) {
+    for l in 0..=lmax {
+        let band = l * l..(l + 1) * (l + 1);
+        let a = T::from_f64(lambert_f64(l));
+        if let (Some(w), Some(lb)) = (w.get_mut(band.clone()), light.get(band)) {
+            for (w, &lk) in w.iter_mut().zip(lb) {
+                *w = a * lk;
+            }
+        }
+    }
+}
+
+/// The irradiance at a unit normal from the recurrence, summed as it is produced (any
+/// band limit, any direction: extended range near the poles).
+#[inline(never)]
+fn recurrence_sum<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> T {
+    let mut e = T::ZERO;
+    let mut lambert = LambertCursor::default();
+    real_basis_with(lmax, normal, |l, k, y| {
+        if l < 3 || l % 2 == 0 {
+            if let Some(&lk) = light.get(k) {
+                e += T::from_f64(lambert.at(l)) * lk * y;
+            }
+        }
+    });
+    e
 }
 
 /// An upper bound on `sum_l |A_hat_l| (2l+1) / sqrt(4 pi)` over all bands (about 5.31 at
@@ -259,6 +327,13 @@ pub(crate) fn bands_needed<T: Real>(
 
 /// [`eval`] at many normals: `out[i] = E(normals[i] / |normals[i]|)`.
 ///
+/// The Lambert factors are folded into the coefficients once (`A_hat_l L_{l,m}`), and the
+/// basis is summed against them as it is formed, several normals at a time: for `lmax <= 2`
+/// by the closed form of the basis batch, for `3 <= lmax <= 32` (on x86-64 and aarch64) by
+/// its lane kernels, which skip the odd bands `l >= 3`. The sums run in another order than
+/// [`eval`]'s, so the two agree to rounding, not bit for bit: within `1e-14` (f64) and
+/// `2e-6` (f32) of `sum |A_hat_l L_{l,m} Y_{l,m}(n)|`.
+///
 /// # Errors
 /// As [`eval`], plus [`Error::BufferTooSmall`] when `out` is shorter than `normals`;
 /// every normal is checked before anything is written, and so is every irradiance when
@@ -297,23 +372,140 @@ pub fn eval_batch_into<'a, T: Real>(
 ) -> Result<(), Error> {
     let light = prefix(light, checked_count(lmax)?)?;
     check_finite(light)?;
-    for &n in normals {
-        normalize(n)?;
+    // Ordinary normals are valid by their squared norm alone.
+    if !l2::all_ordinary(normals) {
+        for &n in normals {
+            normalize(n)?;
+        }
     }
     // One pass over the coefficients bounds every irradiance; beyond the bound, each is
     // computed (and checked) once before anything is written.
-    if !crate::range::fits::<T>(crate::range::max_abs(light) * IRRADIANCE_BOUND) {
+    let big = !crate::range::fits::<T>(crate::range::max_abs(light) * IRRADIANCE_BOUND);
+    if big {
         for &n in normals {
             eval(lmax, light, n)?;
         }
     }
     let out = prefix_mut(out(normals.len())?, normals.len())?;
-    for (o, &n) in out.iter_mut().zip(normals) {
-        if let Ok(e) = eval(lmax, light, n) {
-            *o = e;
+    if big {
+        // Written as checked, one normal at a time in eval's order of summation (another
+        // order could round past the range where this one does not).
+        for (o, &n) in out.iter_mut().zip(normals) {
+            if let Ok(e) = eval(lmax, light, n) {
+                *o = e;
+            }
         }
+        return Ok(());
+    }
+    if core::mem::size_of::<T>() == 4 {
+        batch_slots::<T, Simd<T, 8>, T>(lmax, light, normals, out);
+    } else {
+        batch_slots::<T, Simd<T, 4>, T>(lmax, light, normals, out);
     }
     Ok(())
+}
+
+/// [`eval_batch`] after its checks (`light` exactly `(lmax+1)^2` long and finite, every
+/// normal valid), into slots: lanes `V` for `3 <= lmax <= TILE_LMAX` on [`TILED`] targets
+/// (`lmax` the contributing band limit), one normal at a time otherwise. For the C ABI
+/// crate, which instantiates it with its own lanes and output slots; not a stable API.
+#[doc(hidden)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub fn batch_slots<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
+    lmax: usize,
+    light: &[T],
+    normals: &[[T; 3]],
+    out: &mut [S],
+) {
+    let Some(lmax) = contributing_lmax(lmax, light) else {
+        for o in out.iter_mut().take(normals.len()) {
+            o.set(T::ZERO);
+        }
+        return;
+    };
+    if lmax <= 2 && l2::all_ordinary(normals) {
+        match lmax {
+            0 => batch_l2::<T, S, 1>(light, normals, out),
+            1 => batch_l2::<T, S, 4>(light, normals, out),
+            _ => batch_l2::<T, S, 9>(light, normals, out),
+        }
+        return;
+    }
+    if TILED && (3..=TILE_LMAX).contains(&lmax) {
+        batch_tiles::<T, V, S>(lmax, light, normals, out);
+        return;
+    }
+    for (o, &n) in out.iter_mut().zip(normals) {
+        if let Ok(u) = normalize(n) {
+            o.set(one_normal(lmax, light, u));
+        }
+    }
+}
+
+/// [`eval_batch`] for the `N = (lmax+1)^2 <= 9` values of `lmax <= 2` (the contributing
+/// band limit) at normals whose squared norms are ordinary (`l2::all_ordinary`): the basis
+/// of a chunk of normals from the row kernel of the basis batch, then one dot product per
+/// normal with the Lambert factors folded into the coefficients.
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn batch_l2<T: Real, S: Slot<T>, const N: usize>(light: &[T], normals: &[[T; 3]], out: &mut [S]) {
+    let mut w = [T::ZERO; N];
+    fold(N.isqrt() - 1, light, &mut w);
+    let mut y = [T::ZERO; 9 * l2::LANES];
+    for (nc, oc) in normals.chunks(l2::LANES).zip(out.chunks_mut(l2::LANES)) {
+        let Some(y) = y.get_mut(..N * nc.len()) else {
+            return;
+        };
+        l2::l2_rows_normalized::<T, T, N>(nc, y);
+        for (o, row) in oc.iter_mut().zip(y.chunks_exact(N)) {
+            let mut e = T::ZERO;
+            for (&w, &y) in w.iter().zip(row) {
+                e += w * y;
+            }
+            o.set(e);
+        }
+    }
+}
+
+/// [`eval_batch`] through the lane kernels for `3 <= lmax <= TILE_LMAX` (`lmax` the
+/// contributing band limit, the light checked): the Lambert factors folded into the
+/// coefficients once, then [`tile::irradiance`] with a tile per band limit (unrolled up to
+/// [`SMALL_LMAX`]).
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn batch_tiles<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
+    lmax: usize,
+    light: &[T],
+    normals: &[[T; 3]],
+    out: &mut [S],
+) {
+    let mut w = [T::ZERO; (TILE_LMAX + 1) * (TILE_LMAX + 1)];
+    fold(lmax.min(TILE_LMAX), light, &mut w);
+    let mut one = |n: [T; 3], unit: bool| {
+        let u = if unit {
+            n
+        } else {
+            match normalize(n) {
+                Ok(u) => u,
+                Err(_) => return T::ZERO,
+            }
+        };
+        recurrence_sum(lmax, light, u)
+    };
+    macro_rules! small {
+        ($($l:literal)*) => {
+            match lmax {
+                $($l => {
+                    let mut t = SmallTile::<V>::new(V::splat(T::ZERO));
+                    tile::irradiance::<T, V, S, _, _>($l, &w, normals, out, &mut t, &mut one);
+                })*
+                _ => {
+                    let mut t = Tile::<V>::new(V::splat(T::ZERO));
+                    tile::irradiance::<T, V, S, _, _>(lmax, &w, normals, out, &mut t, &mut one);
+                }
+            }
+        };
+    }
+    small!(3 4 5 6 7 8 9 10);
+    let _ = SMALL_LMAX;
 }
 
 /// The radiance leaving a Lambertian surface of `albedo` under irradiance `irradiance`:

@@ -119,24 +119,110 @@ struct State<V> {
     flip: V,
 }
 
+/// Where a tile's values go, a run of whole bands at a time.
+pub trait Sink<T: Real, V: Lane<T>> {
+    /// The values for `k` in `ks` (`tile[j]` is `k = ks.start + j`), in every lane.
+    fn take(&mut self, tile: &[V], ks: core::ops::Range<usize>);
+}
+
+/// A [`Sink`] writing lane `i` to `rows[i]` for the lanes `i < count`; each of those rows
+/// must be exactly `n` long (else nothing is written to it).
+pub struct Rows<'r, 's, S> {
+    /// One row per lane.
+    pub rows: &'r mut [&'s mut [S]],
+    /// Row length, `(lmax+1)^2`.
+    pub n: usize,
+    /// Lanes whose rows are written.
+    pub count: usize,
+}
+
+impl<T: Real, V: Lane<T>, S: Slot<T>> Sink<T, V> for Rows<'_, '_, S> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    fn take(&mut self, tile: &[V], ks: core::ops::Range<usize>) {
+        flush::<T, V, S>(Some(tile), self.rows, ks, self.n, self.count);
+    }
+}
+
+/// A [`Sink`] summing `w[k] Y_k` in every lane, over the bands `l <= 2` and the even bands
+/// (irradiance: `w[k] = A_hat_l L_k`, and `A_hat_l = 0` for odd `l >= 3`, so those bands
+/// are not visited), in four partial sums (`k mod 4`) so that the additions do not wait
+/// on each other. `w` must cover every `k` handed over (missing weights count as zero).
+pub struct Dot<'w, T, V> {
+    /// The folded weights, ACN order.
+    pub w: &'w [T],
+    /// The partial sums.
+    pub acc: [V; 4],
+}
+
+impl<'w, T: Real, V: Lane<T>> Dot<'w, T, V> {
+    /// Zero sums over the weights `w`.
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    pub fn new(w: &'w [T]) -> Self {
+        Self {
+            w,
+            acc: [V::splat(T::ZERO); 4],
+        }
+    }
+
+    /// The total, `((a0 + a1) + (a2 + a3))`.
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    pub fn sum(&self) -> V {
+        let [a0, a1, a2, a3] = self.acc;
+        (a0 + a1) + (a2 + a3)
+    }
+}
+
+impl<T: Real, V: Lane<T>> Sink<T, V> for Dot<'_, T, V> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    fn take(&mut self, tile: &[V], ks: core::ops::Range<usize>) {
+        // Band by band (`ks` is a run of whole bands).
+        let mut l = ks.start.isqrt();
+        while (l + 1) * (l + 1) <= ks.end {
+            let band = l * l..(l + 1) * (l + 1);
+            if l <= 2 || l % 2 == 0 {
+                let (t, w) = (
+                    tile.get(band.start - ks.start..band.end - ks.start),
+                    self.w.get(band.clone()),
+                );
+                if let (Some(t), Some(w)) = (t, w) {
+                    let [a0, a1, a2, a3] = &mut self.acc;
+                    let mut tc = t.chunks_exact(4);
+                    let mut wc = w.chunks_exact(4);
+                    for (t, w) in (&mut tc).zip(&mut wc) {
+                        if let (&[t0, t1, t2, t3], &[w0, w1, w2, w3]) = (t, w) {
+                            *a0 = *a0 + V::splat(w0) * t0;
+                            *a1 = *a1 + V::splat(w1) * t1;
+                            *a2 = *a2 + V::splat(w2) * t2;
+                            *a3 = *a3 + V::splat(w3) * t3;
+                        }
+                    }
+                    for (a, (&t, &w)) in [a0, a1, a2]
+                        .into_iter()
+                        .zip(tc.remainder().iter().zip(wc.remainder()))
+                    {
+                        *a = *a + V::splat(w) * t;
+                    }
+                }
+            }
+            l += 1;
+        }
+    }
+}
+
 /// The basis for bands `0..=lmax` (`1 <= lmax <= TILE_LMAX`) at the unit directions
-/// `[x, y, z]` (all of one [`Form`]) into `rows[i]` for lanes `i < count.min(W)`; each of
-/// those rows must be exactly `(lmax+1)^2` long (else nothing is written). Lanes past
-/// `count` are computed and dropped.
+/// `[x, y, z]` (all of one [`Form`]), handed to `sink` band run by band run, in order.
 ///
 /// Inlined (without debug assertions): called with a constant `lmax`, every loop unrolls and every
 /// coefficient becomes a constant.
 #[cfg_attr(not(debug_assertions), inline(always))]
-pub fn tile_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize>(
+pub fn tile_rows<T: Real, V: Lane<T>, K: Sink<T, V>, const CAP: usize, const COLS: usize>(
     lmax: usize,
     form: Form,
     dir: &[V; 3],
     tile: &mut Tile<V, CAP, COLS>,
-    rows: &mut [&mut [S]],
-    count: usize,
+    sink: &mut K,
 ) {
     let n = (lmax + 1) * (lmax + 1);
-    let count = count.min(V::W);
     if lmax == 0 || !Tile::<V, CAP, COLS>::serves(lmax) {
         return;
     }
@@ -192,18 +278,20 @@ pub fn tile_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
         macro_rules! bands {
             ($($l:literal)*) => {$(
                 if $l <= lmax {
-                    band::<T, V, S, CAP, COLS>($l, form, dir, tile, &mut st, rows, count);
+                    band::<T, V, K, CAP, COLS>($l, form, dir, tile, &mut st, sink);
                 }
             )*};
         }
         bands!(2 3 4 5 6 7 8 9 10);
     } else {
         for l in 2..=lmax {
-            band::<T, V, S, CAP, COLS>(l, form, dir, tile, &mut st, rows, count);
+            band::<T, V, K, CAP, COLS>(l, form, dir, tile, &mut st, sink);
         }
     }
     let (done, base) = (st.done, st.base);
-    flush::<T, V, S>(tile.v.get(done - base..n - base), rows, done..n, n, count);
+    if let Some(t) = tile.v.get(done - base..n - base) {
+        sink.take(t, done..n);
+    }
 }
 
 /// The polar state of column `m` at its seed: `g` = the sectoral pair, `d` = 0.
@@ -228,24 +316,19 @@ fn seed_column<T: Real, V: Lane<T>, const CAP: usize, const COLS: usize>(
 /// Band `l >= 2` of a tile: room made in the tile if needed, then the band, then its
 /// sectoral pair (and, in polar form, the new column's state).
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn band<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize>(
+fn band<T: Real, V: Lane<T>, K: Sink<T, V>, const CAP: usize, const COLS: usize>(
     l: usize,
     form: Form,
     dir: &[V; 3],
     tile: &mut Tile<V, CAP, COLS>,
     st: &mut State<V>,
-    rows: &mut [&mut [S]],
-    count: usize,
+    sink: &mut K,
 ) {
     let start = l * l;
     if start + 2 * l + 1 - st.base > CAP {
-        flush::<T, V, S>(
-            tile.v.get(st.done - st.base..start - st.base),
-            rows,
-            st.done..start,
-            usize::MAX,
-            count,
-        );
+        if let Some(t) = tile.v.get(st.done - st.base..start - st.base) {
+            sink.take(t, st.done..start);
+        }
         // Bands l - 2 and l - 1 stay: they move to the front.
         let keep = (l - 2) * (l - 2);
         let (from, to) = (keep - st.base, start - st.base);
@@ -484,68 +567,137 @@ pub fn pole_threshold<T: Real>(lmax: usize) -> T {
     T::ONE.scalbn(-(2 * e) / (lmax as i32 + 2))
 }
 
-/// Directions queued for a polar-form tile, with their rows.
-struct Queue<'a, T, S> {
+/// Directions queued for a polar-form tile, with where each lane's result goes.
+struct Queue<T, D> {
     x: [T; MAX_W],
     y: [T; MAX_W],
     z: [T; MAX_W],
-    rows: [&'a mut [S]; MAX_W],
+    dest: [D; MAX_W],
     len: usize,
 }
 
-impl<'a, T: Real, S: Slot<T>> Queue<'a, T, S> {
+impl<T: Real, D: Default> Queue<T, D> {
     #[cfg_attr(not(debug_assertions), inline(always))]
     fn new() -> Self {
         Self {
             x: [T::ZERO; MAX_W],
             y: [T::ZERO; MAX_W],
             z: [T::ONE; MAX_W],
-            rows: Default::default(),
+            dest: Default::default(),
             len: 0,
         }
     }
 
     /// Adds a direction; true when `w` are queued.
     #[cfg_attr(not(debug_assertions), inline(always))]
-    fn push(&mut self, d: [T; 3], row: &'a mut [S], w: usize) -> bool {
+    fn push(&mut self, d: [T; 3], dest: D, w: usize) -> bool {
         let i = self.len;
         if let (Some(x), Some(y), Some(z), Some(r)) = (
             self.x.get_mut(i),
             self.y.get_mut(i),
             self.z.get_mut(i),
-            self.rows.get_mut(i),
+            self.dest.get_mut(i),
         ) {
             (*x, *y, *z) = (d[0], d[1], d[2]);
-            *r = row;
+            *r = dest;
             self.len += 1;
         }
         self.len >= w
     }
 
-    /// Runs the queued directions through a polar tile and empties the queue.
+    /// The queued directions as lanes (unused lanes repeat lane 0, a valid direction of
+    /// the queue's form), their destinations and their count; empties the queue.
     #[cfg_attr(not(debug_assertions), inline(always))]
-    fn run<V: Lane<T>, const CAP: usize, const COLS: usize>(
-        &mut self,
-        lmax: usize,
-        tile: &mut Tile<V, CAP, COLS>,
-    ) {
+    fn take<V: Lane<T>>(&mut self) -> ([V; 3], [D; MAX_W], usize) {
         let count = self.len;
-        if count == 0 {
-            return;
-        }
-        // Unused lanes repeat lane 0 (a valid polar direction); their rows stay empty.
         let (x0, y0, z0) = (self.x[0], self.y[0], self.z[0]);
         let dir = [
             V::load(self.x.get(..count).unwrap_or(&[]), x0),
             V::load(self.y.get(..count).unwrap_or(&[]), y0),
             V::load(self.z.get(..count).unwrap_or(&[]), z0),
         ];
-        let mut rows = core::mem::take(&mut self.rows);
-        if let Some(rows) = rows.get_mut(..V::W) {
-            tile_rows::<T, V, S, CAP, COLS>(lmax, Form::Polar, &dir, tile, rows, count);
-        }
         self.len = 0;
+        (dir, core::mem::take(&mut self.dest), count)
     }
+}
+
+/// Runs the polar queue of row destinations through a tile.
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn run_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize>(
+    q: &mut Queue<T, &mut [S]>,
+    lmax: usize,
+    tile: &mut Tile<V, CAP, COLS>,
+) {
+    if q.len == 0 {
+        return;
+    }
+    let (dir, mut rows, count) = q.take::<V>();
+    let n = (lmax + 1) * (lmax + 1);
+    if let Some(rows) = rows.get_mut(..V::W) {
+        let mut sink = Rows { rows, n, count };
+        tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Polar, &dir, tile, &mut sink);
+    }
+}
+
+/// The lanes of a chunk of directions normalized as `eval` normalizes, and whether some
+/// lane needs another route than the standard tile.
+struct Chunk<V> {
+    r2: V,
+    unit: [V; 3],
+    other: bool,
+}
+
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn normalize_chunk<T: Real, V: Lane<T>>(chunk: &[[T; 3]], thresh: T) -> Chunk<V> {
+    let [x, y, z] = V::deinterleave(chunk);
+    let r2 = x * x + y * y + z * z;
+    let inv = r2.inv_sqrt();
+    let unit = [x * inv, y * inv, z * inv];
+    let rho2 = unit[0] * unit[0] + unit[1] * unit[1];
+    let other = r2.any_lt(V::splat(T::SCALE_DOWN))
+        | V::splat(T::SCALE_UP).any_lt(r2)
+        | rho2.any_lt(V::splat(thresh))
+        | V::splat(T::POLE_X).any_lt(unit[2].abs());
+    Chunk { r2, unit, other }
+}
+
+/// How one lane of a chunk that needs another route goes: the one-direction path at the
+/// direction as given (extreme length) or at the unit direction (near a pole), or the
+/// polar tile.
+enum Route<T> {
+    Raw,
+    Unit([T; 3]),
+    Polar([T; 3]),
+    Standard,
+}
+
+/// The routes of the lanes of a chunk, in order.
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn routes<T: Real, V: Lane<T>>(c: &Chunk<V>, thresh: T) -> [Route<T>; MAX_W] {
+    let (mut r2, mut ux, mut uy, mut uz) = (
+        [T::ONE; MAX_W],
+        [T::ZERO; MAX_W],
+        [T::ZERO; MAX_W],
+        [T::ONE; MAX_W],
+    );
+    c.r2.store(&mut r2);
+    c.unit[0].store(&mut ux);
+    c.unit[1].store(&mut uy);
+    c.unit[2].store(&mut uz);
+    let mut out = [const { Route::Standard }; MAX_W];
+    for (i, o) in out.iter_mut().enumerate() {
+        let (x, y, z) = (ux[i], uy[i], uz[i]);
+        *o = if !(r2[i] >= T::SCALE_DOWN && r2[i] <= T::SCALE_UP) {
+            Route::Raw
+        } else if x * x + y * y < thresh {
+            Route::Unit([x, y, z])
+        } else if z.abs() > T::POLE_X {
+            Route::Polar([x, y, z])
+        } else {
+            Route::Standard
+        };
+    }
+    out
 }
 
 /// The basis at `dirs[i] / |dirs[i]|` into row `i` of `out` (`(lmax+1)^2` values each), for
@@ -569,7 +721,7 @@ pub fn eval_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
     }
     let n = (lmax + 1) * (lmax + 1);
     let thresh = pole_threshold::<T>(lmax);
-    let mut polar = Queue::<T, S>::new();
+    let mut polar = Queue::<T, &mut [S]>::new();
     let count = dirs.len().min(out.len().checked_div(n).unwrap_or(0));
     let (Some(dirs), Some(out)) = (dirs.get(..count), out.get_mut(..count * n)) else {
         return;
@@ -579,48 +731,107 @@ pub fn eval_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
         let Some(block) = blocks.next() else {
             return;
         };
-        let [x, y, z] = V::deinterleave(chunk);
-        let r2 = x * x + y * y + z * z;
-        let inv = r2.inv_sqrt();
-        let unit = [x * inv, y * inv, z * inv];
+        let c = normalize_chunk::<T, V>(chunk, thresh);
         let mut rows: [&mut [S]; MAX_W] = Default::default();
         for (r, b) in rows.iter_mut().zip(block.chunks_exact_mut(n.max(1))) {
             *r = b;
         }
         let count = chunk.len();
         if let Some(rows) = rows.get_mut(..V::W) {
-            tile_rows::<T, V, S, CAP, COLS>(lmax, Form::Standard, &unit, tile, rows, count);
+            let mut sink = Rows { rows, n, count };
+            tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Standard, &c.unit, tile, &mut sink);
         }
-        // Lanes that need another route: a test per chunk on values already in registers.
-        let rho2 = unit[0] * unit[0] + unit[1] * unit[1];
-        let other = r2.any_lt(V::splat(T::SCALE_DOWN))
-            | V::splat(T::SCALE_UP).any_lt(r2)
-            | rho2.any_lt(V::splat(thresh))
-            | V::splat(T::POLE_X).any_lt(unit[2].abs());
-        if !other {
+        if !c.other {
             continue;
         }
-        let (mut r2a, mut rho2a) = ([T::ONE; MAX_W], [T::ONE; MAX_W]);
-        r2.store(&mut r2a);
-        rho2.store(&mut rho2a);
-        let (mut ux, mut uy, mut uz) = ([T::ZERO; MAX_W], [T::ZERO; MAX_W], [T::ZERO; MAX_W]);
-        unit[0].store(&mut ux);
-        unit[1].store(&mut uy);
-        unit[2].store(&mut uz);
-        let lanes = r2a.iter().zip(&rho2a).zip(ux.iter().zip(&uy).zip(&uz));
-        for ((row, d), ((&r2, &rho2), ((&x, &y), &z))) in rows.into_iter().zip(chunk).zip(lanes) {
-            if !(r2 >= T::SCALE_DOWN && r2 <= T::SCALE_UP) {
+        for ((row, d), route) in rows.into_iter().zip(chunk).zip(routes(&c, thresh)) {
+            match route {
                 // Extreme length: the one-direction path, with its rescaling.
-                fallback.row(lmax, *d, false, row);
-            } else if rho2 < thresh {
-                fallback.row(lmax, [x, y, z], true, row);
-            } else if z.abs() > T::POLE_X && polar.push([x, y, z], row, V::W) {
-                polar.run::<V, CAP, COLS>(lmax, tile);
+                Route::Raw => fallback.row(lmax, *d, false, row),
+                Route::Unit(u) => fallback.row(lmax, u, true, row),
+                Route::Polar(u) => {
+                    if polar.push(u, row, V::W) {
+                        run_rows(&mut polar, lmax, tile);
+                    }
+                }
+                Route::Standard => {}
             }
         }
     }
-    polar.run::<V, CAP, COLS>(lmax, tile);
+    run_rows(&mut polar, lmax, tile);
 }
+
+/// Irradiance at many normals: `out[i] = sum_k w[k] Y_k(normals[i] / |normals[i]|)` over
+/// the bands `l <= 2` and the even bands of `0..=lmax` (`w[k] = A_hat_l L_k`, folded once
+/// by the caller), for `1 <= lmax <= TILE_LMAX` served by `tile` (else nothing is
+/// written), with the routes of [`eval_rows`]; `one(n, unit)` is the one-direction path
+/// for the normals no tile takes (`n` as given, or its unit direction). Every normal must
+/// be valid. The basis values are `eval`'s; the sums run in four partial sums per lane.
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize>(
+    lmax: usize,
+    w: &[T],
+    normals: &[[T; 3]],
+    out: &mut [S],
+    tile: &mut Tile<V, CAP, COLS>,
+    one: &mut impl FnMut([T; 3], bool) -> T,
+) {
+    if !(1..=TILE_LMAX).contains(&lmax) || V::W > MAX_W || !Tile::<V, CAP, COLS>::serves(lmax) {
+        return;
+    }
+    let thresh = pole_threshold::<T>(lmax);
+    let mut polar = Queue::<T, Option<&mut S>>::new();
+    for (chunk, dst) in normals.chunks(V::W).zip(out.chunks_mut(V::W)) {
+        let c = normalize_chunk::<T, V>(chunk, thresh);
+        let mut dot = Dot::<T, V>::new(w);
+        tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Standard, &c.unit, tile, &mut dot);
+        let mut e = [T::ZERO; MAX_W];
+        dot.sum().store(&mut e);
+        if !c.other {
+            for (d, &e) in dst.iter_mut().zip(&e) {
+                d.set(e);
+            }
+            continue;
+        }
+        for (((d, &e), n), route) in dst.iter_mut().zip(&e).zip(chunk).zip(routes(&c, thresh)) {
+            match route {
+                Route::Raw => d.set(one(*n, false)),
+                Route::Unit(u) => d.set(one(u, true)),
+                Route::Polar(u) => {
+                    if polar.push(u, Some(d), V::W) {
+                        run_dot(&mut polar, lmax, w, tile);
+                    }
+                }
+                Route::Standard => d.set(e),
+            }
+        }
+    }
+    run_dot(&mut polar, lmax, w, tile);
+}
+
+/// Runs the polar queue of irradiance destinations through a tile.
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn run_dot<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize>(
+    q: &mut Queue<T, Option<&mut S>>,
+    lmax: usize,
+    w: &[T],
+    tile: &mut Tile<V, CAP, COLS>,
+) {
+    if q.len == 0 {
+        return;
+    }
+    let (dir, dests, count) = q.take::<V>();
+    let mut dot = Dot::<T, V>::new(w);
+    tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Polar, &dir, tile, &mut dot);
+    let mut e = [T::ZERO; MAX_W];
+    dot.sum().store(&mut e);
+    for (d, &e) in dests.into_iter().zip(&e).take(count) {
+        if let Some(d) = d {
+            d.set(e);
+        }
+    }
+}
+
 /// The one-direction path for the rows a tile does not serve, supplied by the caller
 /// (the kernels sit below the basis).
 pub trait Fallback<T, S> {
