@@ -122,7 +122,10 @@ pub mod internal {
     pub use crate::basis::{OneDirection, unit_into};
     pub use crate::coeffs::{add_fits, lerp_fits};
     pub use crate::irradiance::convolve::zonal_coeffs_into;
-    pub use crate::irradiance::eval_batch_into as irradiance_batch_into;
+    pub use crate::irradiance::{
+        batch_slots as irradiance_batch_slots, eval_batch_into as irradiance_batch_into,
+        eval_batch_with as irradiance_batch_with,
+    };
     pub use crate::product::in_range as multiply_in_range;
     pub use crate::project::accumulate::accumulate_finish;
     pub use crate::project::cubemap::cubemap_into as project_cubemap_into;

@@ -370,6 +370,27 @@ pub fn eval_batch_into<'a, T: Real>(
     normals: &[[T; 3]],
     out: impl FnOnce(usize) -> Result<&'a mut [T], Error>,
 ) -> Result<(), Error> {
+    eval_batch_with(lmax, light, normals, out, |lmax, light, normals, out| {
+        if core::mem::size_of::<T>() == 4 {
+            batch_slots::<T, Simd<T, 8>, T>(lmax, light, normals, out);
+        } else {
+            batch_slots::<T, Simd<T, 4>, T>(lmax, light, normals, out);
+        }
+    })
+}
+
+/// [`eval_batch_into`] with the kernel supplied: once every check has passed,
+/// `kernel(lmax, light, normals, out)` writes the irradiance (the C ABI passes
+/// [`batch_slots`] built for its run-time selected lanes). Coefficients beyond the range
+/// bound never reach the kernel: they go one normal at a time through [`eval`].
+#[doc(hidden)]
+pub fn eval_batch_with<'a, T: Real>(
+    lmax: usize,
+    light: &[T],
+    normals: &[[T; 3]],
+    out: impl FnOnce(usize) -> Result<&'a mut [T], Error>,
+    kernel: impl FnOnce(usize, &[T], &[[T; 3]], &mut [T]),
+) -> Result<(), Error> {
     let light = prefix(light, checked_count(lmax)?)?;
     check_finite(light)?;
     // Ordinary normals are valid by their squared norm alone.
@@ -397,11 +418,7 @@ pub fn eval_batch_into<'a, T: Real>(
         }
         return Ok(());
     }
-    if core::mem::size_of::<T>() == 4 {
-        batch_slots::<T, Simd<T, 8>, T>(lmax, light, normals, out);
-    } else {
-        batch_slots::<T, Simd<T, 4>, T>(lmax, light, normals, out);
-    }
+    kernel(lmax, light, normals, out);
     Ok(())
 }
 

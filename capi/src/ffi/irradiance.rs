@@ -55,7 +55,7 @@ unsafe fn irradiance_batch_impl<T: Real>(
     }
     let (normals, _) = normals.as_chunks::<3>();
     // `out` is zeroed and handed over only once every check (the range included) passed.
-    to_status(spharm::internal::irradiance_batch_into(
+    to_status(spharm::internal::irradiance_batch_with(
         lmax as usize,
         light,
         normals,
@@ -64,6 +64,7 @@ unsafe fn irradiance_batch_impl<T: Real>(
             unsafe { out.zeroed(k) }
                 .map_err(|_| spharm::Error::BufferTooSmall { needed: k, got: 0 })
         },
+        super::simd::dispatch::irradiance_rows,
     ))
 }
 

@@ -234,6 +234,68 @@ fn eval_rows_f64_avx2(lmax: usize, dirs: &[[f64; 3]], out: &mut [MaybeUninit<f64
     k::tile::eval_batch_rows::<f64, super::lanes::F64x4, _>(lmax, dirs, out, fallback);
 }
 
+/// Irradiance at many normals (`spharm::internal::irradiance_batch_slots`: the Lambert
+/// factors folded into the coefficients, the basis kernels summed against them): with
+/// AVX2 and FMA in eight `f32` or four `f64` lanes of [`super::lanes`], else the baseline
+/// build's arrays. The light must be checked and exactly `(lmax+1)^2` long, every normal
+/// valid (`spharm::internal::irradiance_batch_with` passes only such calls on).
+pub(crate) fn irradiance_rows<T: Real>(
+    lmax: usize,
+    light: &[T],
+    normals: &[[T; 3]],
+    out: &mut [T],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if x86::avx2() {
+        if core::mem::size_of::<T>() == 4 {
+            // SAFETY: `Real` is sealed (f32 and f64 only), so a 4-byte `T` is f32: the casts
+            // keep length, lifetime and provenance. AVX2 and FMA are available (checked).
+            unsafe {
+                let l = core::slice::from_raw_parts(light.as_ptr().cast::<f32>(), light.len());
+                let n =
+                    core::slice::from_raw_parts(normals.as_ptr().cast::<[f32; 3]>(), normals.len());
+                let o = core::slice::from_raw_parts_mut(out.as_mut_ptr().cast::<f32>(), out.len());
+                irradiance_f32_avx2(lmax, l, n, o);
+            }
+        } else {
+            // SAFETY: as above, an 8-byte `T` is f64.
+            unsafe {
+                let l = core::slice::from_raw_parts(light.as_ptr().cast::<f64>(), light.len());
+                let n =
+                    core::slice::from_raw_parts(normals.as_ptr().cast::<[f64; 3]>(), normals.len());
+                let o = core::slice::from_raw_parts_mut(out.as_mut_ptr().cast::<f64>(), out.len());
+                irradiance_f64_avx2(lmax, l, n, o);
+            }
+        }
+        return;
+    }
+    if core::mem::size_of::<T>() == 4 {
+        spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 8>, T>(
+            lmax, light, normals, out,
+        );
+    } else {
+        spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 4>, T>(
+            lmax, light, normals, out,
+        );
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn irradiance_f32_avx2(lmax: usize, light: &[f32], normals: &[[f32; 3]], out: &mut [f32]) {
+    spharm::internal::irradiance_batch_slots::<f32, super::lanes::F32x8, f32>(
+        lmax, light, normals, out,
+    );
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn irradiance_f64_avx2(lmax: usize, light: &[f64], normals: &[[f64; 3]], out: &mut [f64]) {
+    spharm::internal::irradiance_batch_slots::<f64, super::lanes::F64x4, f64>(
+        lmax, light, normals, out,
+    );
+}
+
 /// [`k::l2_planes`].
 pub(crate) fn l2_planes<T: Real>(x: &[T], y: &[T], z: &[T], out: &mut [MaybeUninit<T>]) {
     dispatch!(
@@ -580,5 +642,58 @@ mod tests {
             }
         }
         assert!(avx2(&[]));
+    }
+
+    // E(n) = sum_{l,m} A_hat_l L_lm Y_lm(n): on both paths, at every band limit the kernels
+    // serve and past them, the irradiance rows equal that sum formed in f64 from eval's
+    // basis and the Lambert factors, within 1e-14 (f64) and 2e-6 (f32) of sum |terms|.
+    #[test]
+    fn irradiance_rows_are_the_lambert_weighted_basis_sum_on_both_paths() {
+        fn case<T: Real>(lmax: usize, normals: &[[T; 3]], tol: f64) {
+            let n = (lmax + 1) * (lmax + 1);
+            let light: Vec<T> = (0..n)
+                .map(|i| T::from_f64((i as f64 * 0.37 + 0.1).sin()))
+                .collect();
+            let (a, b) = both(|| {
+                let mut out = std::vec![T::from_f64(7.0); normals.len()];
+                irradiance_rows(lmax, &light, normals, &mut out);
+                out
+            });
+            for (i, &d) in normals.iter().enumerate() {
+                let mut y = std::vec![T::ZERO; n];
+                spharm::eval(lmax, d, &mut y).unwrap();
+                let (mut e, mut scale) = (0.0f64, 0.0f64);
+                for l in 0..=lmax {
+                    let w = spharm::irradiance::lambert::<f64>(l).unwrap();
+                    for k in l * l..(l + 1) * (l + 1) {
+                        let t = w * light[k].to_f64() * y[k].to_f64();
+                        e += t;
+                        scale += t.abs();
+                    }
+                }
+                for (path, got) in [("baseline", a[i]), ("detected", b[i])] {
+                    let got = got.to_f64();
+                    assert!(
+                        (got - e).abs() <= tol * scale.max(1.0),
+                        "lmax {lmax} {path} normal {i} {d:?}: {got} against {e}"
+                    );
+                }
+            }
+        }
+        let mut pool = normalizing_dirs();
+        // Beyond the polar switch, and closer to a pole than the tiles go.
+        pool.extend([
+            [0.01, -0.02, 1.0],
+            [3e-3, 1e-3, -0.9],
+            [1e-20, 0.0, 1.0],
+            [0.0, 1e-30, -2.0],
+        ]);
+        let p64: Vec<[f64; 3]> = pool.iter().map(|d| d.map(f64::from)).collect();
+        for lmax in (0..=12).chain([16, 31, 32, 33]) {
+            for len in [1, 7, 9, pool.len()] {
+                case::<f32>(lmax, &pool[pool.len() - len..], 2e-6);
+                case::<f64>(lmax, &p64[p64.len() - len..], 1e-14);
+            }
+        }
     }
 }
