@@ -460,27 +460,17 @@ pub fn batch_slots<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
 }
 
 /// [`eval_batch`] for the `N = (lmax+1)^2 <= 9` values of `lmax <= 2` (the contributing
-/// band limit) at normals whose squared norms are ordinary (`l2::all_ordinary`): the basis
-/// of a chunk of normals from the row kernel of the basis batch, then one dot product per
-/// normal with the Lambert factors folded into the coefficients.
+/// band limit) at normals whose squared norms are ordinary (`l2::all_ordinary`): the
+/// irradiance as the quadratic polynomial of Ramamoorthi and Hanrahan (2001, eq. 13) in the
+/// components of `n / |n|`, the Lambert factors and basis constants folded in once, with
+/// `1 / |n|` from the basis batch's `rsqrt` applied to its linear and quadratic parts.
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn batch_l2<T: Real, S: Slot<T>, const N: usize>(light: &[T], normals: &[[T; 3]], out: &mut [S]) {
-    let mut w = [T::ZERO; N];
-    fold(N.isqrt() - 1, light, &mut w);
-    let mut y = [T::ZERO; 9 * l2::LANES];
-    for (nc, oc) in normals.chunks(l2::LANES).zip(out.chunks_mut(l2::LANES)) {
-        let Some(y) = y.get_mut(..N * nc.len()) else {
-            return;
-        };
-        l2::l2_rows_normalized::<T, T, N>(nc, y);
-        for (o, row) in oc.iter_mut().zip(y.chunks_exact(N)) {
-            let mut e = T::ZERO;
-            for (&w, &y) in w.iter().zip(row) {
-                e += w * y;
-            }
-            o.set(e);
-        }
+    let mut planar = [T::ZERO; 27];
+    for (p, &l) in planar.iter_mut().zip(light).take(N) {
+        *p = l;
     }
+    l2::RgbPoly::new(&planar).first_normalized(normals, out);
 }
 
 /// [`eval_batch`] through the lane kernels for `3 <= lmax <= TILE_LMAX` (`lmax` the

@@ -412,6 +412,38 @@ impl<T: Real> RgbPoly<T> {
         e
     }
 
+    /// The first channel at `d inv`, where `inv = 1 / |d|`: the linear terms scaled by `inv`
+    /// and the quadratic ones by `inv^2`, so the normal is never formed.
+    #[must_use]
+    #[inline(always)]
+    pub fn first_scaled(&self, d: [T; 3], inv: T) -> T {
+        let [x, y, z] = d;
+        let c = &self.c[0];
+        let lin = c[1] * y + c[2] * z + c[3] * x;
+        let quad = c[4] * (x * y)
+            + c[5] * (y * z)
+            + c[6] * (z * z)
+            + c[7] * (x * z)
+            + c[8] * ((x - y) * (x + y));
+        c[0] + inv * (lin + inv * quad)
+    }
+
+    /// `out[i]` = [`first_scaled`](Self::first_scaled)`(normals[i], 1 / |normals[i]|)`,
+    /// [`rsqrt`]s taken [`LANES`] at a time. Every squared norm must lie in
+    /// `[2^-STEP, 2^STEP]` (see [`all_ordinary`]).
+    #[inline(always)]
+    pub fn first_normalized<S: Slot<T>>(&self, normals: &[[T; 3]], out: &mut [S]) {
+        for (nc, oc) in normals.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            let mut inv = [T::ZERO; LANES];
+            for (i, &[x, y, z]) in inv.iter_mut().zip(nc) {
+                *i = rsqrt(x * x + y * y + z * z);
+            }
+            for ((o, &d), &i) in oc.iter_mut().zip(nc).zip(&inv) {
+                o.set(self.first_scaled(d, i));
+            }
+        }
+    }
+
     /// Row `i` of `out` (`out[3 i..3 i + 3]`) = [`eval`](Self::eval)`(normals[i])`, for
     /// `min(normals.len(), out.len() / 3)` rows.
     #[inline(always)]
