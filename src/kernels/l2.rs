@@ -433,7 +433,16 @@ impl<T: Real> RgbPoly<T> {
     /// `[2^-STEP, 2^STEP]` (see [`all_ordinary`]).
     #[inline(always)]
     pub fn first_normalized<S: Slot<T>>(&self, normals: &[[T; 3]], out: &mut [S]) {
-        for (nc, oc) in normals.chunks(LANES).zip(out.chunks_mut(LANES)) {
+        // By index, not by zipped `chunks`: an out-of-line `zip` of them keeps a division
+        // with a panic path.
+        let count = normals.len().min(out.len());
+        let mut start = 0;
+        while start < count {
+            let end = count.min(start + LANES);
+            let (Some(nc), Some(oc)) = (normals.get(start..end), out.get_mut(start..end)) else {
+                return;
+            };
+            start = end;
             let mut inv = [T::ZERO; LANES];
             for (i, &[x, y, z]) in inv.iter_mut().zip(nc) {
                 *i = rsqrt(x * x + y * y + z * z);

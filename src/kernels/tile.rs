@@ -186,20 +186,16 @@ impl<T: Real, V: Lane<T>> Sink<T, V> for Dot<'_, T, V> {
                 );
                 if let (Some(t), Some(w)) = (t, w) {
                     let [a0, a1, a2, a3] = &mut self.acc;
-                    let mut tc = t.chunks_exact(4);
-                    let mut wc = w.chunks_exact(4);
-                    for (t, w) in (&mut tc).zip(&mut wc) {
-                        if let (&[t0, t1, t2, t3], &[w0, w1, w2, w3]) = (t, w) {
-                            *a0 = *a0 + V::splat(w0) * t0;
-                            *a1 = *a1 + V::splat(w1) * t1;
-                            *a2 = *a2 + V::splat(w2) * t2;
-                            *a3 = *a3 + V::splat(w3) * t3;
-                        }
+                    // Arrays of 4, not `chunks_exact`: its length is a division that an
+                    // out-of-line iterator keeps, with a panic path into the C ABI.
+                    let ((tc, tr), (wc, wr)) = (t.as_chunks::<4>(), w.as_chunks::<4>());
+                    for (&[t0, t1, t2, t3], &[w0, w1, w2, w3]) in tc.iter().zip(wc) {
+                        *a0 = *a0 + V::splat(w0) * t0;
+                        *a1 = *a1 + V::splat(w1) * t1;
+                        *a2 = *a2 + V::splat(w2) * t2;
+                        *a3 = *a3 + V::splat(w3) * t3;
                     }
-                    for (a, (&t, &w)) in [a0, a1, a2]
-                        .into_iter()
-                        .zip(tc.remainder().iter().zip(wc.remainder()))
-                    {
+                    for (a, (&t, &w)) in [a0, a1, a2].into_iter().zip(tr.iter().zip(wr)) {
                         *a = *a + V::splat(w) * t;
                     }
                 }
@@ -781,7 +777,12 @@ pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS:
     }
     let thresh = pole_threshold::<T>(lmax);
     let mut polar = Queue::<T, Option<&mut S>>::new();
-    for (chunk, dst) in normals.chunks(V::W).zip(out.chunks_mut(V::W)) {
+    // The output's chunks taken one by one as in `eval_rows`, not zipped: see `Dot::take`.
+    let mut dsts = out.chunks_mut(V::W.max(1));
+    for chunk in normals.chunks(V::W.max(1)) {
+        let Some(dst) = dsts.next() else {
+            return;
+        };
         let c = normalize_chunk::<T, V>(chunk, thresh);
         let mut dot = Dot::<T, V>::new(w);
         tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Standard, &c.unit, tile, &mut dot);
