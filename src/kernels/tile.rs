@@ -186,16 +186,20 @@ impl<T: Real, V: Lane<T>> Sink<T, V> for Dot<'_, T, V> {
                 );
                 if let (Some(t), Some(w)) = (t, w) {
                     let [a0, a1, a2, a3] = &mut self.acc;
-                    // Arrays of 4, not `chunks_exact`: its length is a division that an
-                    // out-of-line iterator keeps, with a panic path into the C ABI.
-                    let ((tc, tr), (wc, wr)) = (t.as_chunks::<4>(), w.as_chunks::<4>());
-                    for (&[t0, t1, t2, t3], &[w0, w1, w2, w3]) in tc.iter().zip(wc) {
+                    // Arrays of 4 split off the front, not `chunks_exact`: its length is a
+                    // division that an out-of-line iterator keeps, with a panic path into
+                    // the C ABI.
+                    let (mut t, mut w) = (t, w);
+                    while let (Some((&[t0, t1, t2, t3], tr)), Some((&[w0, w1, w2, w3], wr))) =
+                        (t.split_first_chunk::<4>(), w.split_first_chunk::<4>())
+                    {
                         *a0 = *a0 + V::splat(w0) * t0;
                         *a1 = *a1 + V::splat(w1) * t1;
                         *a2 = *a2 + V::splat(w2) * t2;
                         *a3 = *a3 + V::splat(w3) * t3;
+                        (t, w) = (tr, wr);
                     }
-                    for (a, (&t, &w)) in [a0, a1, a2].into_iter().zip(tr.iter().zip(wr)) {
+                    for (a, (&t, &w)) in [a0, a1, a2].into_iter().zip(t.iter().zip(w)) {
                         *a = *a + V::splat(w) * t;
                     }
                 }
