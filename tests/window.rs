@@ -671,3 +671,39 @@ fn non_negative_window_holds_up_to_its_limit() {
         assert!(m >= 0.0, "lmax {lmax}: min E {m}");
     }
 }
+
+// A floor well below the mean is reachable: a narrow enough window leaves little more than
+// the mean. (Found by fuzzing at lmax 4.)
+#[test]
+fn non_negative_window_reaches_a_floor_below_the_mean() {
+    let c = [
+        0.530975341796875,
+        -0.986236572265625,
+        -1.0,
+        -1.0,
+        -0.6470947265625,
+        0.79571533203125,
+        0.529388427734375,
+        0.529388427734375,
+        0.530975341796875,
+        -0.887237548828125,
+        -0.984405517578125,
+        -1.0,
+        -1.0,
+        -0.4453125,
+        -0.60205078125,
+        -0.584228515625,
+        0.582611083984375,
+        -0.10137939453125,
+        0.340972900390625,
+        -0.291015625,
+        0.726959228515625,
+        0.0008544921875,
+        -0.672760009765625,
+        0.355072021484375,
+        0.893524169921875f64,
+    ];
+    let mut w = [0.0f64; 5];
+    let r = spharm::window::non_negative(4, &c, -0.652008056640625, &mut w);
+    assert!(r.is_ok(), "{r:?}");
+}

@@ -575,7 +575,10 @@ fn dominant<T: Reconstruct>(r: &mut Input) {
                 v[1] += wc * g(1);
                 v[2] += wc * g(2);
             }
-            if let Some(code) = dir_error(&v) {
+            if !v.iter().all(|x| x.is_finite()) {
+                // Finite coefficients and weights whose weighted sum leaves the range.
+                e.value(true, SPHARM_ERR_OVERFLOW);
+            } else if let Some(code) = dir_error(&v) {
                 e.value(true, code);
             }
         }

@@ -276,5 +276,22 @@ fn order<T: Real>(min: &mut Minimum<'_, T>, floor: f64) -> Result<f64, Error> {
         (lo, g_lo) = (hi, f64::NEG_INFINITY);
         hi *= 1.0 + 1e-3;
     }
-    Err(Error::Domain)
+    // The tracking kept missing basins: bracket and bisect on full searches alone (`lo`
+    // fails a full search; the mean is above the floor, so a high enough order passes).
+    while min.full(hi) < floor {
+        lo = hi;
+        hi *= 2.0;
+        if hi > MAX_ORDER {
+            return Err(Error::Domain);
+        }
+    }
+    while hi - lo > 1e-7 * hi {
+        let x = 0.5 * (lo + hi);
+        if min.full(x) >= floor {
+            hi = x;
+        } else {
+            lo = x;
+        }
+    }
+    Ok(hi)
 }
