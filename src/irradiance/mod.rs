@@ -22,7 +22,7 @@ use crate::error::{Error, prefix, prefix_mut};
 use crate::index::checked_count;
 use crate::kernels::l2::{self, LAMBERT_L2, Slot};
 use crate::kernels::lane::Simd;
-use crate::kernels::tile::{self, Dot, Form, SMALL_LMAX, SmallTile, TILE_LMAX, TILED, Tile};
+use crate::kernels::tile::{self, Dot, Form, SmallTile, TILE_LMAX, TILED, Tile};
 use crate::real::Real;
 
 /// `A_hat_l` in f64 from the closed form MATH.md (35):
@@ -476,7 +476,7 @@ fn batch_l2<T: Real, S: Slot<T>, const N: usize>(light: &[T], normals: &[[T; 3]]
 /// [`eval_batch`] through the lane kernels for `3 <= lmax <= TILE_LMAX` (`lmax` the
 /// contributing band limit, the light checked): the Lambert factors folded into the
 /// coefficients once, then [`tile::irradiance`] with a tile per band limit (unrolled up to
-/// [`SMALL_LMAX`]).
+/// [`tile::SMALL_LMAX`]).
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn batch_tiles<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
     lmax: usize,
@@ -512,7 +512,6 @@ fn batch_tiles<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
         };
     }
     small!(3 4 5 6 7 8 9 10);
-    let _ = SMALL_LMAX;
 }
 
 /// The radiance leaving a Lambertian surface of `albedo` under irradiance `irradiance`:
