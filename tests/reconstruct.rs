@@ -201,6 +201,39 @@ fn minimum_hard_cases() {
     assert_close!(m.value * 1e-300, want, 1e-13, "scaled huge");
 }
 
+// Near the hard case: band 1 almost orthogonal to the least eigenvector of Q. The secular
+// root is then about |beta_1| / 2, which can sit hundreds of binades below the bracket's
+// upper end |beta| / 2.
+#[test]
+fn minimum_near_the_hard_case_matches_dense_search() {
+    let mut cases: Vec<[f64; 9]> = vec![[
+        5e-324,
+        0.1796875,
+        1.4000434975194958e-67,
+        2.4579090534706906e-203,
+        0.0,
+        7.441957066979478e-68,
+        -0.795623779296875,
+        -0.795654296875,
+        0.76190185546875,
+    ]];
+    for tiny in [1e-8, 1e-30, 1e-67, 1e-150, 1e-250, 1e-300, 1e-310, 5e-324] {
+        // -Y20 alone has its minimum at the poles; a tiny z part and a band-1 y part short
+        // of moving it off the poles leave the root s near |beta_1| / 2.
+        cases.push([0.0, 0.3, tiny, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0]);
+        cases.push([0.1, 0.2, -tiny, tiny, 0.0, tiny, -0.8, -0.8, 0.76]);
+    }
+    for c in cases {
+        let want = dense_min(60, |d| dot(&c, &y2(d)));
+        let got = spharm::reconstruct::minimum(2, &c).unwrap();
+        assert_close!(got.value, want, 1e-13, "min {c:?}");
+        assert_close!(dot(&c, &y2(got.dir)), got.value, 1e-14, "f(argmin) {c:?}");
+        let neg = c.map(|v| -v);
+        let got_max = spharm::reconstruct::maximum(2, &neg).unwrap();
+        assert_close!(got_max.value, -want, 1e-13, "max {c:?}");
+    }
+}
+
 #[test]
 fn minimum_search_matches_dense_search() {
     let mut rng = Rng::new(82);

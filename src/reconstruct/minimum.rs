@@ -139,8 +139,10 @@ fn sort_pair<const I: usize, const J: usize>(e: &mut [f64; 3], v: &mut [[f64; 3]
 /// `[max(0, |beta|/2 - d_3), |beta|/2]` and is found by Newton's method on
 /// `1/sqrt(phi(s)) - 1` (concave and increasing: from the right end the iterates approach the
 /// root monotonically), safeguarded by bisection. The "hard case" (`beta_1 = 0` and
-/// `phi(0) <= 1` without the first term) has `s = 0` and takes the rest of the unit length
-/// along `v_1`.
+/// `r = phi(0) <= 1` without the first term) has `s = 0` and takes the rest of the unit
+/// length along `v_1`. Near it (`beta_1` tiny, `r < 1`) the root is below
+/// `|beta_1| / (2 sqrt(1 - r))`, possibly hundreds of binades under `|beta|/2`: the bracket
+/// starts there and the bisection is geometric while the bracket is wide.
 pub(crate) fn quadric_min(f: &Quadric) -> ([f64; 3], f64) {
     let (q, v) = sym_eigen3(f.q);
     let mut beta = [0.0; 3];
@@ -148,40 +150,57 @@ pub(crate) fn quadric_min(f: &Quadric) -> ([f64; 3], f64) {
         *bi = v[0][i] * f.b[0] + v[1][i] * f.b[1] + v[2][i] * f.b[2];
     }
     let d = [0.0, (q[1] - q[0]).max(0.0), (q[2] - q[0]).max(0.0)];
-    let phi = |s: f64, from: usize| -> f64 {
-        let mut p = 0.0;
-        for i in from..3 {
+    // u_i = beta_i / (2 (d_i + s)): phi = sum u_i^2 and -phi'/2 = sum u_i^2 / (d_i + s), in
+    // forms that neither underflow nor divide 0 by 0 when beta_i and s are tiny.
+    let terms = |s: f64| -> (f64, f64) {
+        let (mut p, mut dp) = (0.0, 0.0);
+        for i in 0..3 {
             if beta[i] != 0.0 {
-                let t = beta[i] / (2.0 * (d[i] + s));
-                p += t * t;
+                let t = d[i] + s;
+                let u = beta[i] / (2.0 * t);
+                p += u * u;
+                dp += u * u / t;
             }
         }
-        p
+        (p, dp)
     };
-    let hard = beta[0] == 0.0 && {
-        let mut rest = 0.0;
-        let mut finite = true;
+    // phi at s = 0 without the first term (None where it is infinite).
+    let rest0 = {
+        let mut rest = Some(0.0);
         for i in 1..3 {
             if beta[i] != 0.0 {
-                if d[i] == 0.0 {
-                    finite = false;
-                } else {
-                    let t = beta[i] / (2.0 * d[i]);
-                    rest += t * t;
-                }
+                rest = match rest {
+                    Some(r) if d[i] > 0.0 => {
+                        let t = beta[i] / (2.0 * d[i]);
+                        Some(r + t * t)
+                    }
+                    _ => None,
+                };
             }
         }
-        finite && rest <= 1.0
+        rest
     };
+    let hard = beta[0] == 0.0 && rest0.is_some_and(|r| r <= 1.0);
     let s = if hard {
         0.0
     } else {
+        // The bracket: phi(s) <= |beta|^2 / (4 s^2) gives hi = |beta| / 2, and each term <= 1
+        // gives s >= |beta_i| / 2 - d_i. Near the hard case (phi(0) without the first term
+        // is r < 1) the first term must supply at least 1 - r, so s <= |beta_1| /
+        // (2 sqrt(1 - r)): far below |beta| / 2 when beta_1 is tiny.
         let norm = (beta[0] * beta[0] + beta[1] * beta[1] + beta[2] * beta[2]).sqrt();
         let mut hi = 0.5 * norm;
         let mut lo = (0.5 * norm - d[2]).max(0.0);
+        for i in 0..3 {
+            lo = lo.max(0.5 * beta[i].abs() - d[i]);
+        }
+        if let Some(r) = rest0.filter(|&r| r < 1.0) {
+            hi = hi.min(0.5 * beta[0].abs() / (1.0 - r).sqrt());
+        }
+        hi = hi.max(lo);
         let mut s = hi;
         for _ in 0..200 {
-            let p = phi(s, 0);
+            let (p, dp) = terms(s);
             if p == 1.0 {
                 break;
             }
@@ -190,20 +209,17 @@ pub(crate) fn quadric_min(f: &Quadric) -> ([f64; 3], f64) {
             } else {
                 lo = s;
             }
-            // h(s) = phi^-1/2 - 1, h'(s) = phi^-3/2 sum beta_i^2 / (4 (d_i + s)^3).
-            let mut dp = 0.0;
-            for i in 0..3 {
-                let t = d[i] + s;
-                if beta[i] != 0.0 {
-                    dp += beta[i] * beta[i] / (4.0 * t * t * t);
-                }
-            }
+            // Newton on h(s) = phi^-1/2 - 1: h'(s) = phi^-3/2 sum u_i^2 / (d_i + s).
             let r = 1.0 / p.sqrt();
-            let h = r - 1.0;
-            let hd = r * r * r * dp;
-            let mut next = s - h / hd;
+            let mut next = s - (r - 1.0) / (r * r * r * dp);
             if !(next > lo && next < hi && next.is_finite()) {
-                next = 0.5 * (lo + hi);
+                // Bisect, geometrically while the bracket spans more than a factor of 4 (it
+                // can span hundreds of binades).
+                next = if lo > 0.0 && hi > 4.0 * lo {
+                    lo.sqrt() * hi.sqrt()
+                } else {
+                    0.5 * (lo + hi)
+                };
             }
             if (next - s).abs() <= 4.0 * f64::EPSILON * s || hi - lo <= 4.0 * f64::EPSILON * hi {
                 s = next;
@@ -220,8 +236,9 @@ pub(crate) fn quadric_min(f: &Quadric) -> ([f64; 3], f64) {
     }
     // The component along v_1 from the unit length where that is the better conditioned
     // form (|y_1| not small) or the only one (the hard case).
+    // So is a root s near the subnormal range, where -beta_1 / (2 s) keeps few bits.
     let rest = y[1] * y[1] + y[2] * y[2];
-    if hard || y[0].abs() >= 0.5 {
+    if hard || y[0].abs() >= 0.5 || s < 1e-290 {
         let sign = if beta[0] > 0.0 { -1.0 } else { 1.0 };
         y[0] = sign * (1.0 - rest).max(0.0).sqrt();
     }
