@@ -197,8 +197,9 @@ impl<T: Real, S: Slot<T>> Fallback<T, S> for OneDirection {
 /// in ACN order; the rest of `out` is untouched.
 ///
 /// `dir` need not be unit: it is normalized (see the module docs for the input rules).
-/// Cost: `(lmax+1)^2` multiply-adds plus, for `lmax >= 33`, two square roots per
-/// coefficient above band 32; for `lmax <= 2`, the closed forms.
+/// Cost: `(lmax+1)^2` multiply-adds plus two square roots and a division per coefficient
+/// above band 64 (on x86-64 and aarch64; above band 32 elsewhere, where the coefficient
+/// table is kept small); for `lmax <= 2`, the closed forms.
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::LmaxTooLarge`] for `lmax > LMAX_LIMIT`,

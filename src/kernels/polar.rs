@@ -1,5 +1,5 @@
 //! The scalars of the polar (difference) form of the column recurrence,
-//! `legendre::recurrence::column_polar`, tabulated at compile time for `l <= TABLE_LMAX`.
+//! `legendre::recurrence::column_polar`, tabulated at compile time for `l <= POLAR_LMAX`.
 //!
 //! For `0 <= m < l` that form needs, per step,
 //!
@@ -17,7 +17,12 @@
 //! `s_lm` stays below `2^SCALE_STEP` for `l <= 32` in both precisions (checked at compile
 //! time), so the run-time renormalization of `s` never applies within the table.
 
-use crate::legendre::recurrence::{TABLE_LEN, TABLE_LMAX, sqrt_const};
+use crate::legendre::recurrence::sqrt_const;
+
+/// Degrees of the table: those of the lane kernels (`kernels::tile::TILE_LMAX`).
+pub(crate) const POLAR_LMAX: usize = 32;
+/// Entries of the triangular table, one per `(l, m)` with `0 <= m <= l <= POLAR_LMAX`.
+const POLAR_LEN: usize = (POLAR_LMAX + 1) * (POLAR_LMAX + 2) / 2;
 
 /// A correctly rounded square root of a positive normal `f32`, in a const context: the
 /// f64 root (within one f64 ulp) rounded to f32. That rounding is correct because the exact
@@ -69,13 +74,13 @@ pub(crate) const fn sqrt_f64(v: f64) -> f64 {
 
 macro_rules! build {
     ($name:ident, $t:ty, $sqrt:path, $scale_up:expr) => {
-        const fn $name() -> [[$t; 3]; TABLE_LEN] {
-            let mut t = [[0.0 as $t; 3]; TABLE_LEN];
+        const fn $name() -> [[$t; 3]; POLAR_LEN] {
+            let mut t = [[0.0 as $t; 3]; POLAR_LEN];
             let mut m = 0;
-            while m < TABLE_LMAX {
+            while m < POLAR_LMAX {
                 let mut s: $t = 1.0;
                 let mut l = m + 1;
-                while l <= TABLE_LMAX {
+                while l <= POLAR_LMAX {
                     let (l64, m64) = (l as u64, m as u64);
                     let inv = 1.0 as $t / ((l64 + m64) as $t);
                     let alpha = ((2 * l64 - 1) as $t) * inv;
@@ -98,9 +103,9 @@ build!(build_f32, f32, sqrt_f32, 4_294_967_296.0);
 build!(build_f64, f64, sqrt_f64, 1.157_920_892_373_162e77);
 
 /// `[alpha_lm, beta_lm, s_lm]` in f32, triangular index `l (l+1)/2 + m`, `m < l`.
-pub(crate) static POLAR_F32: [[f32; 3]; TABLE_LEN] = build_f32();
+pub(crate) static POLAR_F32: [[f32; 3]; POLAR_LEN] = build_f32();
 /// `[alpha_lm, beta_lm, s_lm]` in f64, triangular index `l (l+1)/2 + m`, `m < l`.
-pub(crate) static POLAR_F64: [[f64; 3]; TABLE_LEN] = build_f64();
+pub(crate) static POLAR_F64: [[f64; 3]; POLAR_LEN] = build_f64();
 
 #[cfg(test)]
 mod tests {
@@ -153,9 +158,9 @@ mod tests {
 
     /// The table against the run-time sequence of `column_polar`, step by step.
     fn check<T: Real>(table: &[[T; 3]]) {
-        for m in 0..TABLE_LMAX {
+        for m in 0..POLAR_LMAX {
             let mut s = T::ONE;
-            for l in m + 1..=TABLE_LMAX {
+            for l in m + 1..=POLAR_LMAX {
                 let (l64, m64) = (l as u64, m as u64);
                 let inv = T::ONE / T::from_u64(l64 + m64);
                 let alpha = T::from_u64(2 * l64 - 1) * inv;

@@ -52,6 +52,9 @@ pub const TILED: bool = cfg!(any(target_arch = "x86_64", target_arch = "aarch64"
 /// Largest band limit of the tiled kernels.
 pub const TILE_LMAX: usize = 32;
 
+// The polar form reads its scalars from `kernels::polar`'s table.
+const _: () = assert!(TILE_LMAX <= super::polar::POLAR_LMAX);
+
 /// Lane vectors in a tile: bands `l - 2`, `l - 1` and `l` for every `l <= TILE_LMAX`
 /// (`6 l - 3` values) fit.
 pub const TILE_CAP: usize = 6 * TILE_LMAX;
