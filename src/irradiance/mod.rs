@@ -49,7 +49,9 @@ const fn lambert_f64(l: usize) -> f64 {
     }
 }
 
-const LAMBERT_TABLE_LEN: usize = 33;
+/// `A_hat_l` is tabulated for `l <= 64` (520 bytes), the band limits the batches and the
+/// sampled projections run at.
+const LAMBERT_TABLE_LEN: usize = 65;
 static LAMBERT_TABLE: [f64; LAMBERT_TABLE_LEN] = {
     let mut t = [0.0; LAMBERT_TABLE_LEN];
     let mut l = 0;
@@ -60,7 +62,7 @@ static LAMBERT_TABLE: [f64; LAMBERT_TABLE_LEN] = {
     t
 };
 
-/// `A_hat_l` without checks: the table for `l <= 32`, the `O(l)` closed form beyond.
+/// `A_hat_l` without checks: the table for `l <= 64`, the `O(l)` closed form beyond.
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn lambert_unchecked<T: Real>(l: usize) -> T {
     T::from_f64(match LAMBERT_TABLE.get(l) {
@@ -225,16 +227,17 @@ fn fold<T: Real>(lmax: usize, light: &[T], w: &mut [T]) {
 /// band limit, any direction: extended range near the poles).
 #[inline(never)]
 fn recurrence_sum<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> T {
-    let mut e = T::ZERO;
+    // Four partial sums (by k mod 4), so that the additions do not wait on each other.
+    let mut e = [T::ZERO; 4];
     let mut lambert = LambertCursor::default();
     real_basis_with(lmax, normal, |l, k, y| {
         if l < 3 || l % 2 == 0 {
-            if let Some(&lk) = light.get(k) {
-                e += T::from_f64(lambert.at(l)) * lk * y;
+            if let (Some(&lk), Some(e)) = (light.get(k), e.get_mut(k % 4)) {
+                *e += T::from_f64(lambert.at(l)) * lk * y;
             }
         }
     });
-    e
+    (e[0] + e[1]) + (e[2] + e[3])
 }
 
 /// An upper bound on `sum_l |A_hat_l| (2l+1) / sqrt(4 pi)` over all bands (about 5.31 at
@@ -258,15 +261,16 @@ impl LambertCursor {
         if l % 2 == 1 {
             return lambert_f64(l.min(3));
         }
+        // The table where it reaches: a lookup, not a division on the chain of the walk.
+        if let Some(&a) = LAMBERT_TABLE.get(l) {
+            return a;
+        }
         let a = match self.even {
             Some((prev, a)) if prev == l => a,
             Some((prev, a)) if prev + 2 == l && prev >= 2 => {
                 -a * (prev - 1) as f64 / (prev + 4) as f64
             }
-            _ => match LAMBERT_TABLE.get(l) {
-                Some(&a) => a,
-                None => lambert_f64(l),
-            },
+            _ => lambert_f64(l),
         };
         self.even = Some((l, a));
         a

@@ -2,7 +2,8 @@
 //! values (the type's MAX, -MAX, MAX/2 with alternating signs, MAX next to the smallest
 //! subnormal, one MAX among moderate values, and 2 sqrt(MAX), whose squares overflow) put
 //! in each floating input in turn (buffers, scalars and callback returns), then in all of
-//! them at once, at band limits 0, 1, 2, 8 and 32. Each call must return SPHARM_OK with
+//! them at once, at band limits 0, 1, 2, 8 and 32 (under Miri: two of the patterns, at band
+//! limit 1). Each call must return SPHARM_OK with
 //! every output finite, or an error with every buffer bit-for-bit unchanged (outputs start
 //! as a sentinel NaN). Inputs are never written. The unit-input fast paths (`eval_l2*`,
 //! `irradiance_l2_rgb*`, `pack_*`), documented as unchecked, are swept with unit
@@ -271,6 +272,11 @@ fn patterns<T: Ffi>(k: Kind, base: &[f64]) -> Vec<(&'static str, Vec<f64>)> {
         "MAX/256 alternating",
         (0..n).map(|i| alt(max / 256.0, i)).collect(),
     ));
+    // Under Miri, which checks the memory contract (the same whatever the values), two
+    // patterns are enough: one that most exports refuse and one that most accept.
+    if cfg!(miri) {
+        v.retain(|(name, _)| matches!(*name, "MAX and tiny" | "MAX/256 alternating"));
+    }
     v
 }
 
