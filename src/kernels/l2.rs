@@ -433,23 +433,30 @@ impl<T: Real> RgbPoly<T> {
     /// `[2^-STEP, 2^STEP]` (see [`all_ordinary`]).
     #[inline(always)]
     pub fn first_normalized<S: Slot<T>>(&self, normals: &[[T; 3]], out: &mut [S]) {
-        // By index, not by zipped `chunks`: an out-of-line `zip` of them keeps a division
-        // with a panic path.
-        let count = normals.len().min(out.len());
-        let mut start = 0;
-        while start < count {
-            let end = count.min(start + LANES);
-            let (Some(nc), Some(oc)) = (normals.get(start..end), out.get_mut(start..end)) else {
+        // Whole chunks as arrays (constant trip counts: the loops vectorize across the
+        // lanes), then the tail one normal at a time through the same arithmetic.
+        let mut nc = normals.chunks_exact(LANES);
+        let mut oc = out.chunks_exact_mut(LANES);
+        for (n, o) in (&mut nc).zip(&mut oc) {
+            let (Ok(n), Ok(o)) = (
+                <&[[T; 3]; LANES]>::try_from(n),
+                <&mut [S; LANES]>::try_from(o),
+            ) else {
                 return;
             };
-            start = end;
             let mut inv = [T::ZERO; LANES];
-            for (i, &[x, y, z]) in inv.iter_mut().zip(nc) {
+            for (i, &[x, y, z]) in inv.iter_mut().zip(n) {
                 *i = rsqrt(x * x + y * y + z * z);
             }
-            for ((o, &d), &i) in oc.iter_mut().zip(nc).zip(&inv) {
-                o.set(self.first_scaled(d, i));
+            let mut e = [T::ZERO; LANES];
+            for ((e, &d), &i) in e.iter_mut().zip(n).zip(&inv) {
+                *e = self.first_scaled(d, i);
             }
+            S::set_row(o, e);
+        }
+        for (o, &d) in oc.into_remainder().iter_mut().zip(nc.remainder()) {
+            let [x, y, z] = d;
+            o.set(self.first_scaled(d, rsqrt(x * x + y * y + z * z)));
         }
     }
 
