@@ -433,6 +433,11 @@ impl<T: Real> RgbPoly<T> {
     /// `[2^-STEP, 2^STEP]` (see [`all_ordinary`]).
     #[inline(always)]
     pub fn first_normalized<S: Slot<T>>(&self, normals: &[[T; 3]], out: &mut [S]) {
+        // Both cut to the same length first, so that the chunks and the tails pair up.
+        let count = normals.len().min(out.len());
+        let (Some(normals), Some(out)) = (normals.get(..count), out.get_mut(..count)) else {
+            return;
+        };
         // Whole chunks as arrays (constant trip counts: the loops vectorize across the
         // lanes), then the tail one normal at a time through the same arithmetic.
         let mut nc = normals.chunks_exact(LANES);
@@ -487,6 +492,37 @@ mod tests {
         ];
         for (got, digits, what) in cases {
             assert_eq!(got, digits.parse::<f64>().unwrap(), "{what}");
+        }
+    }
+
+    // Output i is normal i's irradiance whatever the two lengths, in the chunks and the
+    // tail: 20 normals into 12 slots, and 12 normals into 20 (the rest untouched).
+    #[test]
+    fn first_normalized_pairs_each_normal_with_its_slot() {
+        let mut light = [0.0f64; 27];
+        for (k, l) in light.iter_mut().enumerate().take(9) {
+            *l = 0.1 * (k as f64 + 1.0) * if k % 2 == 0 { 1.0 } else { -1.0 };
+        }
+        let poly = RgbPoly::new(&light);
+        let normals: [[f64; 3]; 20] = core::array::from_fn(|i| {
+            let t = 0.3 * i as f64 + 0.1;
+            [libm::cos(t), libm::sin(t), 0.5 - 0.04 * i as f64]
+        });
+        let want = |n: [f64; 3]| {
+            let r = libm::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+            poly.eval(n.map(|c| c / r))[0]
+        };
+        for (count, slots) in [(20, 12), (12, 20)] {
+            let mut buf = [f64::NAN; 20];
+            let out = &mut buf[..slots];
+            poly.first_normalized(&normals[..count], out);
+            for (i, &o) in out.iter().enumerate() {
+                if i < count.min(slots) {
+                    assert!((o - want(normals[i])).abs() < 1e-14, "{count} {slots} {i}");
+                } else {
+                    assert!(o.is_nan(), "slot {i} written");
+                }
+            }
         }
     }
 
