@@ -703,7 +703,28 @@ fn non_negative_window_reaches_a_floor_below_the_mean() {
         0.355072021484375,
         0.893524169921875f64,
     ];
+    let floor = -0.652008056640625;
     let mut w = [0.0f64; 5];
-    let r = spharm::window::non_negative(4, &c, -0.652008056640625, &mut w);
+    let r = spharm::window::non_negative(4, &c, floor, &mut w);
     assert!(r.is_ok(), "{r:?}");
+    // The windowed expansion stays above the floor on a dense grid of directions, where
+    // the unwindowed one goes below it.
+    let mut cw = c;
+    spharm::window::apply(4, &mut cw, &w).unwrap();
+    let mut y = [0.0f64; 25];
+    let (mut lowest, mut raw) = (f64::INFINITY, f64::INFINITY);
+    for i in 0..=120 {
+        for j in 0..240 {
+            let (t, p) = (PI * i as f64 / 120.0, 2.0 * PI * j as f64 / 240.0);
+            let d = [t.sin() * p.cos(), t.sin() * p.sin(), t.cos()];
+            spharm::eval(4, d, &mut y).unwrap();
+            lowest = lowest.min(cw.iter().zip(&y).map(|(a, b)| a * b).sum());
+            raw = raw.min(c.iter().zip(&y).map(|(a, b)| a * b).sum());
+        }
+    }
+    assert!(raw < floor, "unwindowed minimum {raw} is not below {floor}");
+    assert!(
+        lowest >= floor - 1e-9,
+        "windowed minimum {lowest} below {floor}"
+    );
 }

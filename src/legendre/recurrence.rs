@@ -32,14 +32,11 @@
 use crate::real::Real;
 use crate::real::internals::Internals;
 
-/// Degrees covered by the compile-time coefficient table: 64 on hosts (x86-64, aarch64),
-/// where its 51 KiB (both precisions) are nothing and spare two square roots and a division
-/// per coefficient up to band 64; 32 elsewhere (microcontrollers), where flash is scarce.
-pub(crate) const TABLE_LMAX: usize = if cfg!(any(target_arch = "x86_64", target_arch = "aarch64")) {
-    64
-} else {
-    32
-};
+/// Degrees covered by the compile-time coefficient table: 64 on the hosts that run the lane
+/// kernels ([`TILED`](crate::kernels::tile::TILED)), where its 51 KiB (both precisions) are
+/// nothing and spare two square roots and a division per coefficient up to band 64; 32
+/// elsewhere (microcontrollers), where flash is scarce.
+pub(crate) const TABLE_LMAX: usize = if crate::kernels::tile::TILED { 64 } else { 32 };
 /// Entries of the triangular table: one per `(l, m)` with `0 <= m <= l <= TABLE_LMAX`.
 pub(crate) const TABLE_LEN: usize = (TABLE_LMAX + 1) * (TABLE_LMAX + 2) / 2;
 
