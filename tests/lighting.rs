@@ -405,7 +405,7 @@ fn irradiance_batch_is_the_lambert_weighted_basis_sum() {
         }
     }
     let mut rng = Rng::new(71);
-    for lmax in (0..=12).chain([15, 16, 20, 31, 32, 33, 40]) {
+    for lmax in (0..=12).chain([15, 16, 20, 31, 32, 33, 40, 48, 63, 64]) {
         case::<f64>(&mut rng, lmax, 1e-14);
         case::<f32>(&mut rng, lmax, 2e-6);
     }

@@ -330,7 +330,7 @@ fn lane_recurrence_equals_eval_bit_for_bit() {
     let mut dirs = batch_dirs(&mut rng);
     dirs.truncate(3 * LANES + 5);
     let d32: Vec<[f32; 3]> = dirs.iter().map(|d| d.map(|c| c as f32)).collect();
-    for lmax in [3, 8, 16, 32, 33] {
+    for lmax in [3, 8, 16, 32, 33, 64] {
         let mut w64 = 0.0f64;
         let mut w32 = 0.0f64;
         for len in [dirs.len(), LANES, LANES + 3, 2 * LANES - 1] {

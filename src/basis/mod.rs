@@ -97,10 +97,13 @@ fn normalize_checked<T: Real>(dir: [T; 3]) -> Result<[T; 3], Error> {
 /// Writes the basis at a unit direction into `out` (exactly `count(lmax)` long; the C ABI
 /// passes uninitialized slots), choosing
 /// the route once, by `lmax`: the closed forms for `lmax <= 2`; on [`TILED`] targets the
-/// lane kernel of `kernels::tile` with one lane for `3 <= lmax <= 32` (unrolled per band
-/// limit up to 10; band by band, so that its values do not wait on each other), which
-/// computes `real_basis_with`'s values bit for bit; otherwise, and near the poles where
-/// that needs extended range, `real_basis_with` itself.
+/// lane kernel of `kernels::tile` with one lane (band by band, so that its values do not
+/// wait on each other), which computes `real_basis_with`'s values bit for bit, for
+/// `3 <= lmax <= 10` (unrolled per band limit) and in f32 up to `lmax` 64; otherwise, near
+/// the poles where that needs extended range, and at `|z| > POLE_X` above the polar tiles'
+/// `lmax` 32, `real_basis_with` itself. (In f64 the column recurrence is the faster one
+/// above the unrolled band limits: 1.3 against 1.6 us at `lmax` 32 on x86-64; in f32 the
+/// tile is, 1.3 against 1.7 us, as its extended range renormalizes more often.)
 #[doc(hidden)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub fn unit_into<T: Real, S: Slot<T>>(lmax: usize, dir: [T; 3], out: &mut [S]) {
@@ -108,7 +111,8 @@ pub fn unit_into<T: Real, S: Slot<T>>(lmax: usize, dir: [T; 3], out: &mut [S]) {
         0 => put(out, [T::Y00]),
         1 => put(out, fixed::eval_l1(dir)),
         2 => put(out, fixed::eval_l2(dir)),
-        3..=TILE_LMAX if TILED => one_lane(lmax, dir, out),
+        3..=tile::SMALL_LMAX if TILED => one_lane(lmax, dir, out),
+        3..=TILE_LMAX if TILED && core::mem::size_of::<T>() == 4 => one_lane(lmax, dir, out),
         _ => recurrence_into(lmax, dir, out),
     }
 }
@@ -148,6 +152,11 @@ fn one_lane<T: Real, S: Slot<T>>(lmax: usize, dir: [T; 3], out: &mut [S]) {
     } else {
         Form::Standard
     };
+    if !Tile::<Simd<T, 1>>::serves_form(lmax, form) {
+        // Polar directions above the polar tiles' band limit.
+        recurrence_into(lmax, dir, out);
+        return;
+    }
     let lanes = [Simd([x]), Simd([y]), Simd([z])];
     let mut rows: [&mut [S]; 1] = [out];
     macro_rules! exact {
@@ -270,12 +279,13 @@ pub fn eval_unit<T: Real>(lmax: usize, dir: [T; 3], out: &mut [T]) -> Result<(),
 /// basis at `dirs[i] / |dirs[i]|`.
 ///
 /// Vectorized across directions (chunks of 8 in SIMD lanes) for `lmax <= 2` and
-/// `3 <= lmax <= 32` when every direction has an ordinary length (squared norm within
-/// `2^+-32` in f32, `2^+-256` in f64); otherwise, and for the other band limits, one
-/// direction at a time. At `lmax <= 2` the square root is a vectorizable reciprocal square
+/// `3 <= lmax <= 64` (on x86-64 and aarch64) when every direction has an ordinary length
+/// (squared norm within `2^+-32` in f32, `2^+-256` in f64); otherwise, and for the other
+/// band limits, one direction at a time (above `lmax` 32 also the directions with `|z|`
+/// above 0.9 in f32, 0.99 in f64). At `lmax <= 2` the square root is a vectorizable reciprocal square
 /// root (within 2 ulp), so rows differ from [`eval`] by at most 4 ulp of the band norm
 /// (and the rows of `lmax = 1` are those of `lmax = 2` cut short, bit for bit);
-/// for `3 <= lmax <= 32` they equal [`eval`]'s bit for bit (`tests/simd.rs`).
+/// for `3 <= lmax <= 64` they equal [`eval`]'s bit for bit (`tests/kernels.rs`).
 ///
 /// # Errors
 /// All directions are checked before anything is written: on any error `out` is untouched.
@@ -475,6 +485,55 @@ mod tests {
         let dirs = [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0]];
         assert_eq!(eval_batch(2, &dirs, &mut out), Err(Error::ZeroVector));
         assert!(out.iter().all(|&v| v == 7.0));
+    }
+
+    /// The one-lane tiles (`unit_into`'s route for `3 <= lmax <= TILE_LMAX`, taken here at
+    /// every band limit in both precisions) against the recurrence
+    /// they reproduce, bit for bit: directions in standard and polar form, near the pole
+    /// threshold, and at the poles themselves.
+    fn one_lane_equals_recurrence<T: Real>() {
+        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut got = [T::ZERO; (TILE_LMAX + 1) * (TILE_LMAX + 1)];
+        let mut want = got;
+        for lmax in 3..=TILE_LMAX {
+            let n = (lmax + 1) * (lmax + 1);
+            let thresh = tile::pole_threshold::<T>(lmax).to_f64();
+            for i in 0..24 {
+                // z spread over [-1, 1], a third of the directions with |z| > 0.9, and a
+                // few with x^2 + y^2 just above and below the pole threshold.
+                let z = match i % 3 {
+                    0 => 2.0 * uniform() - 1.0,
+                    1 => 0.9 + 0.1 * uniform(),
+                    _ => -(1.0 - thresh * (0.25 + uniform())).sqrt(),
+                };
+                let p = core::f64::consts::TAU * uniform();
+                let r = (1.0 - z * z).max(0.0).sqrt();
+                let dir = [r * libm::cos(p), r * libm::sin(p), z].map(T::from_f64);
+                let dir = normalize(dir).unwrap_or([T::ZERO, T::ZERO, T::ONE]);
+                one_lane(lmax, dir, &mut got[..n]);
+                recurrence_into(lmax, dir, &mut want[..n]);
+                for k in 0..n {
+                    assert_eq!(
+                        got[k].to_f64().to_bits(),
+                        want[k].to_f64().to_bits(),
+                        "lmax {lmax} dir {:?} k {k}",
+                        dir.map(T::to_f64)
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn one_lane_tiles_equal_the_recurrence_bit_for_bit() {
+        one_lane_equals_recurrence::<f32>();
+        one_lane_equals_recurrence::<f64>();
     }
 
     #[test]

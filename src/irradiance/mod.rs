@@ -156,8 +156,8 @@ pub fn eval<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> Result<T, Erro
 
 /// The irradiance at a unit normal for `lmax = contributing_lmax(..)`: the closed form for
 /// `lmax <= 2`, on [`TILED`] targets the one-lane tile of `kernels::tile` with the Lambert
-/// factors folded into the coefficients (`w_k = A_hat_l L_k`, zero for odd `l >= 3`),
-/// else, and near the poles, the recurrence summed as it is produced.
+/// factors applied as the bands arrive (`(A_hat_l L_k) Y_k`, odd `l >= 3` skipped), else,
+/// and near the poles, the recurrence summed as it is produced.
 #[inline(never)]
 fn one_normal<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> T {
     if lmax <= 2 {
@@ -171,31 +171,28 @@ fn one_normal<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> T {
     if TILED && lmax <= TILE_LMAX {
         let [x, y, z] = normal;
         let rho2 = x * x + y * y;
-        if rho2 >= tile::pole_threshold::<T>(lmax) {
-            let form = if z.abs() > T::POLE_X {
-                Form::Polar
-            } else {
-                Form::Standard
-            };
+        let form = if z.abs() > T::POLE_X {
+            Form::Polar
+        } else {
+            Form::Standard
+        };
+        if rho2 >= tile::pole_threshold::<T>(lmax) && Tile::<Simd<T, 1>>::serves_form(lmax, form) {
             let lanes = [Simd([x]), Simd([y]), Simd([z])];
+            let a = lambert_bands::<T>(lmax);
             macro_rules! exact {
                 ($($l:literal)*) => {
                     match lmax {
                         $($l => {
-                            let mut w = [T::ZERO; ($l + 1) * ($l + 1)];
-                            fold($l, light, &mut w);
                             let mut t = Tile::<Simd<T, 1>, { ($l + 1) * ($l + 1) }, { 2 * ($l + 1) }>::new(
                                 Simd([T::ZERO]),
                             );
-                            let mut dot = Dot::new(&w);
+                            let mut dot = Dot::new(light, &a);
                             tile::tile_rows($l, form, &lanes, &mut t, &mut dot);
                             return dot.sum().0[0];
                         })*
                         _ => {
-                            let mut w = [T::ZERO; (TILE_LMAX + 1) * (TILE_LMAX + 1)];
-                            fold(lmax, light, &mut w);
                             let mut t = Tile::<Simd<T, 1>>::new(Simd([T::ZERO]));
-                            let mut dot = Dot::new(&w);
+                            let mut dot = Dot::new(light, &a);
                             tile::tile_rows(lmax, form, &lanes, &mut t, &mut dot);
                             return dot.sum().0[0];
                         }
@@ -208,19 +205,16 @@ fn one_normal<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> T {
     recurrence_sum(lmax, light, normal)
 }
 
-/// `w_k = A_hat_l L_k` for the bands `l <= 2` and the even bands of `0..=lmax`, zero for
-/// the odd bands `l >= 3` (the product rounded once, as the summing recurrence forms it).
+/// `A_hat_l` in `T` for the bands `0..=min(lmax, TILE_LMAX)`, the band factors of the
+/// tiles' [`Dot`] (each weight `A_hat_l L_k` rounded once, as the summing recurrence forms
+/// it).
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn fold<T: Real>(lmax: usize, light: &[T], w: &mut [T]) {
-    for l in 0..=lmax {
-        let band = l * l..(l + 1) * (l + 1);
-        let a = T::from_f64(lambert_f64(l));
-        if let (Some(w), Some(lb)) = (w.get_mut(band.clone()), light.get(band)) {
-            for (w, &lk) in w.iter_mut().zip(lb) {
-                *w = a * lk;
-            }
-        }
+fn lambert_bands<T: Real>(lmax: usize) -> [T; TILE_LMAX + 1] {
+    let mut a = [T::ZERO; TILE_LMAX + 1];
+    for (l, a) in a.iter_mut().enumerate().take(lmax + 1) {
+        *a = lambert_unchecked(l);
     }
+    a
 }
 
 /// The irradiance at a unit normal from the recurrence, summed as it is produced (any
@@ -333,7 +327,7 @@ pub(crate) fn bands_needed<T: Real>(
 ///
 /// The Lambert factors are folded into the coefficients once (`A_hat_l L_{l,m}`), and the
 /// basis is summed against them as it is formed, several normals at a time: for `lmax <= 2`
-/// by the closed form of the basis batch, for `3 <= lmax <= 32` (on x86-64 and aarch64) by
+/// by the closed form of the basis batch, for `3 <= lmax <= 64` (on x86-64 and aarch64) by
 /// its lane kernels, which skip the odd bands `l >= 3`. The sums run in another order than
 /// [`eval`]'s, so the two agree to rounding, not bit for bit: within `1e-14` (f64) and
 /// `2e-6` (f32) of `sum |A_hat_l L_{l,m} Y_{l,m}(n)|`.
@@ -488,8 +482,7 @@ fn batch_tiles<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
     normals: &[[T; 3]],
     out: &mut [S],
 ) {
-    let mut w = [T::ZERO; (TILE_LMAX + 1) * (TILE_LMAX + 1)];
-    fold(lmax.min(TILE_LMAX), light, &mut w);
+    let a = lambert_bands::<T>(lmax);
     let mut one = |n: [T; 3], unit: bool| {
         let u = if unit {
             n
@@ -506,11 +499,11 @@ fn batch_tiles<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
             match lmax {
                 $($l => {
                     let mut t = SmallTile::<V>::new(V::splat(T::ZERO));
-                    tile::irradiance::<T, V, S, _, _>($l, &w, normals, out, &mut t, &mut one);
+                    tile::irradiance::<T, V, S, _, _>($l, light, &a, normals, out, &mut t, &mut one);
                 })*
                 _ => {
                     let mut t = Tile::<V>::new(V::splat(T::ZERO));
-                    tile::irradiance::<T, V, S, _, _>(lmax, &w, normals, out, &mut t, &mut one);
+                    tile::irradiance::<T, V, S, _, _>(lmax, light, &a, normals, out, &mut t, &mut one);
                 }
             }
         };

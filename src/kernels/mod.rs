@@ -8,7 +8,7 @@
 //!
 //! - [`l2`]: bands `l <= 2` (closed forms), rows, planes and RGB irradiance;
 //! - [`lane`]: the lane-vector trait the kernels are written over, and its array form;
-//! - [`tile`]: the recurrence for `3 <= lmax <= 32`, band by band over a stack tile of
+//! - [`tile`]: the recurrence for `3 <= lmax <= 64`, band by band over a stack tile of
 //!   lanes, transposed into rows, with `eval`'s arithmetic (rows equal bit for bit);
 //! - [`polar`]: compile-time tables of the polar form's scalars;
 //! - [`lanes`]: the column-by-column lane recurrence of the previous batch path.

@@ -18,18 +18,19 @@
 //! **Routes.** Each chunk of `W` consecutive directions runs through a standard-form tile.
 //! Then the rows of its directions that need another route are written again: directions
 //! with `|z| > POLE_X` through polar-form tiles of their own (queued across chunks, so a
-//! tile's lanes need not be neighbours: each lane writes its own row), directions closer to
-//! a pole than [`pole_threshold`] or of extreme length through the one-direction path
-//! (extended range included), which the caller supplies ([`Fallback`]). Ordinary directions pay for the standard tile and one test per
-//! chunk.
+//! tile's lanes need not be neighbours: each lane writes its own row) up to
+//! [`POLAR_LMAX`], directions closer to a pole than [`pole_threshold`], of extreme length,
+//! or with `|z| > POLE_X` above `POLAR_LMAX` through the one-direction path (extended range
+//! included), which the caller supplies ([`Fallback`]). Ordinary directions pay for the
+//! standard tile and one test per chunk.
 //!
 //! **Tile.** Bands are computed into a stack tile of [`TILE_CAP`] lane vectors in ACN order;
 //! when the next band does not fit, the finished bands are written out and the two bands the
-//! recurrence still needs move to the front (for `lmax <= 12` a tile holds every band and is
+//! recurrence still needs move to the front (for `lmax <= 18` a tile holds every band and is
 //! written once). Writing a tile out is [`Lane::transpose`].
 //!
-//! Stack: one [`Tile`], `TILE_CAP + 4 (TILE_LMAX + 1)` = 324 lane vectors (10 KiB for eight
-//! `f32` or four `f64` lanes), held by the caller across tiles.
+//! Stack: one [`Tile`], `TILE_CAP + 4 (POLAR_LMAX + 1)` = 516 lane vectors (16.1 KiB for
+//! eight `f32` or four `f64` lanes), held by the caller across tiles.
 //!
 //! **Debug builds.** The kernels are forced inline only when debug assertions are off: an
 //! unoptimized build keeps a stack slot for every temporary of every inlined band, and the
@@ -44,16 +45,27 @@ use super::l2::Slot;
 use super::lane::{Lane, MAX_W};
 
 /// Whether this target runs the lane kernels of `kernels::tile` (hosts with SIMD units and
-/// ample stack: a batch holds a 10 KiB tile, one direction up to 2.6 KiB). Elsewhere
+/// ample stack: a batch holds a 16.1 KiB tile, one direction up to 4.1 KiB). Elsewhere
 /// (microcontrollers) every band limit above 2 takes the compact recurrence, which needs
 /// neither the stack nor the code of the unrolled kernels.
 pub const TILED: bool = cfg!(any(target_arch = "x86_64", target_arch = "aarch64"));
 
-/// Largest band limit of the tiled kernels.
-pub const TILE_LMAX: usize = 32;
+/// Largest band limit of the tiled kernels (the coefficient table's on [`TILED`] targets).
+pub const TILE_LMAX: usize = 64;
 
-// The polar form reads its scalars from `kernels::polar`'s table.
-const _: () = assert!(TILE_LMAX <= super::polar::POLAR_LMAX);
+/// Largest band limit of the polar-form tiles, whose scalars `kernels::polar` tabulates
+/// (beyond it the f32 scalars pass the range in which the one-direction path keeps them
+/// unscaled). Above it, directions with `|z| > POLE_X` take the one-direction path.
+pub const POLAR_LMAX: usize = super::polar::POLAR_LMAX;
+
+/// Polar column states in a full [`Tile`]: two per column `m <= POLAR_LMAX`.
+pub const TILE_COLS: usize = 2 * (POLAR_LMAX + 1);
+
+// Above the coefficient table every step would divide and take square roots.
+const _: () = assert!(
+    !TILED || TILE_LMAX <= crate::legendre::recurrence::TABLE_LMAX,
+    "the tiles read the coefficient table"
+);
 
 /// Lane vectors in a tile: bands `l - 2`, `l - 1` and `l` for every `l <= TILE_LMAX`
 /// (`6 l - 3` values) fit.
@@ -66,9 +78,10 @@ const UNROLL_LMAX: usize = SMALL_LMAX;
 
 /// The stack scratch of the tiled kernels: `CAP` lane vectors of band values, and the state
 /// of `COLS / 2` columns of the polar form. The default sizes serve every band limit up
-/// to [`TILE_LMAX`]; a smaller tile serves the band limits `lmax` with
-/// `(lmax + 1)^2 <= CAP` and `2 (lmax + 1) <= COLS` (nothing is written for others).
-pub struct Tile<V, const CAP: usize = TILE_CAP, const COLS: usize = { 2 * (TILE_LMAX + 1) }> {
+/// to [`TILE_LMAX`] in standard form and up to [`POLAR_LMAX`] in polar form; a smaller tile
+/// serves the band limits `lmax` with `(lmax + 1)^2 <= CAP` and `2 (lmax + 1) <= COLS`
+/// (nothing is written for others).
+pub struct Tile<V, const CAP: usize = TILE_CAP, const COLS: usize = TILE_COLS> {
     v: [V; CAP],
     /// Polar form: `g` and `d` of column `m` at `2m` (the `+m` value) and `2m + 1` (`-m`).
     g: [V; COLS],
@@ -86,12 +99,17 @@ impl<V: Copy, const CAP: usize, const COLS: usize> Tile<V, CAP, COLS> {
         }
     }
 
-    /// Whether this tile serves band limit `lmax`.
+    /// Whether this tile serves band limit `lmax` in standard form.
     #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn serves(lmax: usize) -> bool {
-        lmax <= TILE_LMAX
-            && 2 * (lmax + 1) <= COLS
-            && ((lmax + 1) * (lmax + 1) <= CAP || CAP >= TILE_CAP)
+        lmax <= TILE_LMAX && ((lmax + 1) * (lmax + 1) <= CAP || CAP >= TILE_CAP)
+    }
+
+    /// Whether this tile serves band limit `lmax` in `form`.
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    pub fn serves_form(lmax: usize, form: Form) -> bool {
+        Self::serves(lmax)
+            && (form == Form::Standard || (lmax <= POLAR_LMAX && 2 * (lmax + 1) <= COLS))
     }
 }
 
@@ -146,23 +164,28 @@ impl<T: Real, V: Lane<T>, S: Slot<T>> Sink<T, V> for Rows<'_, '_, S> {
     }
 }
 
-/// A [`Sink`] summing `w[k] Y_k` in every lane, over the bands `l <= 2` and the even bands
-/// (irradiance: `w[k] = A_hat_l L_k`, and `A_hat_l = 0` for odd `l >= 3`, so those bands
-/// are not visited), in four partial sums (`k mod 4`) so that the additions do not wait
-/// on each other. `w` must cover every `k` handed over (missing weights count as zero).
+/// A [`Sink`] summing `(a_l c_k) Y_k` in every lane (each weight rounded once), over the
+/// bands `l <= 2` and the even bands (irradiance: `c` the light, `a_l = A_hat_l`, which is
+/// zero for odd `l >= 3`, so those bands are not visited), in four partial sums (`k mod 4`)
+/// so that the additions do not wait on each other. The weights are formed as the bands
+/// arrive: a folded copy of `c` would take `(lmax+1)^2` values of stack. `c` and `a` must
+/// cover every `k` and `l` handed over (missing ones count as zero).
 pub struct Dot<'w, T, V> {
-    /// The folded weights, ACN order.
-    pub w: &'w [T],
+    /// The coefficients `c_k`, ACN order.
+    pub c: &'w [T],
+    /// The factor `a_l` of each band.
+    pub a: &'w [T],
     /// The partial sums.
     pub acc: [V; 4],
 }
 
 impl<'w, T: Real, V: Lane<T>> Dot<'w, T, V> {
-    /// Zero sums over the weights `w`.
+    /// Zero sums over the coefficients `c` and band factors `a`.
     #[cfg_attr(not(debug_assertions), inline(always))]
-    pub fn new(w: &'w [T]) -> Self {
+    pub fn new(c: &'w [T], a: &'w [T]) -> Self {
         Self {
-            w,
+            c,
+            a,
             acc: [V::splat(T::ZERO); 4],
         }
     }
@@ -183,11 +206,12 @@ impl<T: Real, V: Lane<T>> Sink<T, V> for Dot<'_, T, V> {
         while (l + 1) * (l + 1) <= ks.end {
             let band = l * l..(l + 1) * (l + 1);
             if l <= 2 || l % 2 == 0 {
-                let (t, w) = (
+                let (t, w, a) = (
                     tile.get(band.start - ks.start..band.end - ks.start),
-                    self.w.get(band.clone()),
+                    self.c.get(band.clone()),
+                    self.a.get(l),
                 );
-                if let (Some(t), Some(w)) = (t, w) {
+                if let (Some(t), Some(w), Some(&a)) = (t, w, a) {
                     let [a0, a1, a2, a3] = &mut self.acc;
                     // Arrays of 4 split off the front, not `chunks_exact`: its length is a
                     // division that an out-of-line iterator keeps, with a panic path into
@@ -196,14 +220,14 @@ impl<T: Real, V: Lane<T>> Sink<T, V> for Dot<'_, T, V> {
                     while let (Some((&[t0, t1, t2, t3], tr)), Some((&[w0, w1, w2, w3], wr))) =
                         (t.split_first_chunk::<4>(), w.split_first_chunk::<4>())
                     {
-                        *a0 = *a0 + V::splat(w0) * t0;
-                        *a1 = *a1 + V::splat(w1) * t1;
-                        *a2 = *a2 + V::splat(w2) * t2;
-                        *a3 = *a3 + V::splat(w3) * t3;
+                        *a0 = *a0 + V::splat(a * w0) * t0;
+                        *a1 = *a1 + V::splat(a * w1) * t1;
+                        *a2 = *a2 + V::splat(a * w2) * t2;
+                        *a3 = *a3 + V::splat(a * w3) * t3;
                         (t, w) = (tr, wr);
                     }
-                    for (a, (&t, &w)) in [a0, a1, a2].into_iter().zip(t.iter().zip(w)) {
-                        *a = *a + V::splat(w) * t;
+                    for (s, (&t, &w)) in [a0, a1, a2].into_iter().zip(t.iter().zip(w)) {
+                        *s = *s + V::splat(a * w) * t;
                     }
                 }
             }
@@ -226,7 +250,7 @@ pub fn tile_rows<T: Real, V: Lane<T>, K: Sink<T, V>, const CAP: usize, const COL
     sink: &mut K,
 ) {
     let n = (lmax + 1) * (lmax + 1);
-    if lmax == 0 || !Tile::<V, CAP, COLS>::serves(lmax) {
+    if lmax == 0 || !Tile::<V, CAP, COLS>::serves_form(lmax, form) {
         return;
     }
     let [x, y, z] = *dir;
@@ -674,9 +698,10 @@ enum Route<T> {
     Standard,
 }
 
-/// The routes of the lanes of a chunk, in order.
+/// The routes of the lanes of a chunk, in order; `polar`: whether the polar-form tiles
+/// serve the band limit (else their directions take the one-direction path).
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn routes<T: Real, V: Lane<T>>(c: &Chunk<V>, thresh: T) -> [Route<T>; MAX_W] {
+fn routes<T: Real, V: Lane<T>>(c: &Chunk<V>, thresh: T, polar: bool) -> [Route<T>; MAX_W] {
     let (mut r2, mut ux, mut uy, mut uz) = (
         [T::ONE; MAX_W],
         [T::ZERO; MAX_W],
@@ -692,7 +717,7 @@ fn routes<T: Real, V: Lane<T>>(c: &Chunk<V>, thresh: T) -> [Route<T>; MAX_W] {
         let (x, y, z) = (ux[i], uy[i], uz[i]);
         *o = if !(r2[i] >= T::SCALE_DOWN && r2[i] <= T::SCALE_UP) {
             Route::Raw
-        } else if x * x + y * y < thresh {
+        } else if x * x + y * y < thresh || (z.abs() > T::POLE_X && !polar) {
             Route::Unit([x, y, z])
         } else if z.abs() > T::POLE_X {
             Route::Polar([x, y, z])
@@ -724,6 +749,7 @@ pub fn eval_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
     }
     let n = (lmax + 1) * (lmax + 1);
     let thresh = pole_threshold::<T>(lmax);
+    let polar_tiles = Tile::<V, CAP, COLS>::serves_form(lmax, Form::Polar);
     let mut polar = Queue::<T, &mut [S]>::new();
     let count = dirs.len().min(out.len().checked_div(n).unwrap_or(0));
     let (Some(dirs), Some(out)) = (dirs.get(..count), out.get_mut(..count * n)) else {
@@ -747,7 +773,11 @@ pub fn eval_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
         if !c.other {
             continue;
         }
-        for ((row, d), route) in rows.into_iter().zip(chunk).zip(routes(&c, thresh)) {
+        for ((row, d), route) in rows
+            .into_iter()
+            .zip(chunk)
+            .zip(routes(&c, thresh, polar_tiles))
+        {
             match route {
                 // Extreme length: the one-direction path, with its rescaling.
                 Route::Raw => fallback.row(lmax, *d, false, row),
@@ -764,16 +794,17 @@ pub fn eval_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
     run_rows(&mut polar, lmax, tile);
 }
 
-/// Irradiance at many normals: `out[i] = sum_k w[k] Y_k(normals[i] / |normals[i]|)` over
-/// the bands `l <= 2` and the even bands of `0..=lmax` (`w[k] = A_hat_l L_k`, folded once
-/// by the caller), for `1 <= lmax <= TILE_LMAX` served by `tile` (else nothing is
+/// Irradiance at many normals: `out[i] = sum_k (a_l c_k) Y_k(normals[i] / |normals[i]|)`
+/// over the bands `l <= 2` and the even bands of `0..=lmax` (`c = light`, `a_l =
+/// A_hat_l`; see [`Dot`]), for `1 <= lmax <= TILE_LMAX` served by `tile` (else nothing is
 /// written), with the routes of [`eval_rows`]; `one(n, unit)` is the one-direction path
 /// for the normals no tile takes (`n` as given, or its unit direction). Every normal must
 /// be valid. The basis values are `eval`'s; the sums run in four partial sums per lane.
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize>(
     lmax: usize,
-    w: &[T],
+    light: &[T],
+    a: &[T],
     normals: &[[T; 3]],
     out: &mut [S],
     tile: &mut Tile<V, CAP, COLS>,
@@ -783,6 +814,7 @@ pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS:
         return;
     }
     let thresh = pole_threshold::<T>(lmax);
+    let polar_tiles = Tile::<V, CAP, COLS>::serves_form(lmax, Form::Polar);
     let mut polar = Queue::<T, Option<&mut S>>::new();
     // The output's chunks taken one by one as in `eval_rows`, not zipped: see `Dot::take`.
     let mut dsts = out.chunks_mut(V::W.max(1));
@@ -791,7 +823,7 @@ pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS:
             return;
         };
         let c = normalize_chunk::<T, V>(chunk, thresh);
-        let mut dot = Dot::<T, V>::new(w);
+        let mut dot = Dot::<T, V>::new(light, a);
         tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Standard, &c.unit, tile, &mut dot);
         let mut e = [T::ZERO; MAX_W];
         dot.sum().store(&mut e);
@@ -801,20 +833,25 @@ pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS:
             }
             continue;
         }
-        for (((d, &e), n), route) in dst.iter_mut().zip(&e).zip(chunk).zip(routes(&c, thresh)) {
+        for (((d, &e), n), route) in
+            dst.iter_mut()
+                .zip(&e)
+                .zip(chunk)
+                .zip(routes(&c, thresh, polar_tiles))
+        {
             match route {
                 Route::Raw => d.set(one(*n, false)),
                 Route::Unit(u) => d.set(one(u, true)),
                 Route::Polar(u) => {
                     if polar.push(u, Some(d), V::W) {
-                        run_dot(&mut polar, lmax, w, tile);
+                        run_dot(&mut polar, lmax, light, a, tile);
                     }
                 }
                 Route::Standard => d.set(e),
             }
         }
     }
-    run_dot(&mut polar, lmax, w, tile);
+    run_dot(&mut polar, lmax, light, a, tile);
 }
 
 /// Runs the polar queue of irradiance destinations through a tile.
@@ -822,14 +859,15 @@ pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS:
 fn run_dot<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize>(
     q: &mut Queue<T, Option<&mut S>>,
     lmax: usize,
-    w: &[T],
+    c: &[T],
+    a: &[T],
     tile: &mut Tile<V, CAP, COLS>,
 ) {
     if q.len == 0 {
         return;
     }
     let (dir, dests, count) = q.take::<V>();
-    let mut dot = Dot::<T, V>::new(w);
+    let mut dot = Dot::<T, V>::new(c, a);
     tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Polar, &dir, tile, &mut dot);
     let mut e = [T::ZERO; MAX_W];
     dot.sum().store(&mut e);
@@ -867,7 +905,7 @@ pub fn eval_batch_rows<T: Real, V: Lane<T>, S: Slot<T>>(
                 })*
                 _ => {
                     let mut tile = Tile::<V>::new(V::splat(T::ZERO));
-                    eval_rows::<T, V, S, TILE_CAP, { 2 * (TILE_LMAX + 1) }>(
+                    eval_rows::<T, V, S, TILE_CAP, TILE_COLS>(
                         lmax, dirs, out, &mut tile, fallback,
                     );
                 }
