@@ -50,8 +50,9 @@ use super::lane::{Lane, MAX_W};
 /// neither the stack nor the code of the unrolled kernels.
 pub const TILED: bool = cfg!(any(target_arch = "x86_64", target_arch = "aarch64"));
 
-/// Largest band limit of the tiled kernels (the coefficient table's on [`TILED`] targets).
-pub const TILE_LMAX: usize = 64;
+/// Largest band limit of the tiled kernels: the coefficient table's, which they read (64 on
+/// [`TILED`] targets, 32 elsewhere, where nothing runs them).
+pub const TILE_LMAX: usize = if TILED { 64 } else { 32 };
 
 /// Largest band limit of the polar-form tiles, whose scalars `kernels::polar` tabulates
 /// (beyond it the f32 scalars pass the range in which the one-direction path keeps them
@@ -61,9 +62,9 @@ pub const POLAR_LMAX: usize = super::polar::POLAR_LMAX;
 /// Polar column states in a full [`Tile`]: two per column `m <= POLAR_LMAX`.
 pub const TILE_COLS: usize = 2 * (POLAR_LMAX + 1);
 
-// Above the coefficient table every step would divide and take square roots.
+// The standard form reads its coefficients from the table only.
 const _: () = assert!(
-    !TILED || TILE_LMAX <= crate::legendre::recurrence::TABLE_LMAX,
+    TILE_LMAX <= crate::legendre::recurrence::TABLE_LMAX,
     "the tiles read the coefficient table"
 );
 
