@@ -39,8 +39,10 @@ pub(crate) mod internals {
         /// The compile-time Legendre recurrence coefficients in this precision.
         fn rec_table() -> &'static [[Self; 2]];
         /// The compile-time scalars of the polar form of the column recurrence
-        /// (`kernels::polar`).
+        /// (`legendre::polar`).
         fn polar_table() -> &'static [[Self; 3]];
+        /// `2^e` for the `e` whose power is a normal number (`None` for the others).
+        fn exp2i(e: i32) -> Option<Self>;
         /// A first guess at `1/sqrt(self)` for a positive normal `self`, within 3.5% (the
         /// integer bit trick: a shift and a subtraction on the bit pattern, which vectorizes).
         fn rsqrt_seed(self) -> Self;

@@ -325,8 +325,8 @@ pub(crate) fn bands_needed<T: Real>(
 
 /// [`eval`] at many normals: `out[i] = E(normals[i] / |normals[i]|)`.
 ///
-/// The Lambert factors are folded into the coefficients once (`A_hat_l L_{l,m}`), and the
-/// basis is summed against them as it is formed, several normals at a time: for `lmax <= 2`
+/// The basis is summed against the coefficients times the Lambert factors
+/// (`A_hat_l L_{l,m}`) as it is formed, several normals at a time: for `lmax <= 2`
 /// by the closed form of the basis batch, for `3 <= lmax <= 64` (on x86-64 and aarch64) by
 /// its lane kernels, which skip the odd bands `l >= 3`. The sums run in another order than
 /// [`eval`]'s, so the two agree to rounding, not bit for bit: within `1e-14` (f64) and
@@ -472,9 +472,9 @@ fn batch_l2<T: Real, S: Slot<T>, const N: usize>(light: &[T], normals: &[[T; 3]]
 }
 
 /// [`eval_batch`] through the lane kernels for `3 <= lmax <= TILE_LMAX` (`lmax` the
-/// contributing band limit, the light checked): the Lambert factors folded into the
-/// coefficients once, then [`tile::irradiance`] with a tile per band limit (unrolled up to
-/// [`tile::SMALL_LMAX`]).
+/// contributing band limit, the light checked): the Lambert factors tabulated per band once,
+/// then [`tile::irradiance`] with a tile per band limit (unrolled up to
+/// [`tile::SMALL_LMAX`]), which applies them to the coefficients as the bands arrive.
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn batch_tiles<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
     lmax: usize,

@@ -10,11 +10,9 @@
 //! - [`lane`]: the lane-vector trait the kernels are written over, and its array form;
 //! - [`tile`]: the recurrence for `3 <= lmax <= 64`, band by band over a stack tile of
 //!   lanes, transposed into rows, with `eval`'s arithmetic (rows equal bit for bit);
-//! - [`polar`]: compile-time tables of the polar form's scalars;
 //! - [`lanes`]: the column-by-column lane recurrence of the previous batch path.
 
 pub mod l2;
 pub mod lane;
 pub mod lanes;
-pub(crate) mod polar;
 pub mod tile;

@@ -9,7 +9,7 @@
 //! `f_m (c x - s y, c y + s x)`, the same column steps `(a_lm z) p_{l-1} - b_lm p_{l-2}` in
 //! their standard form for `|z| <= POLE_X` and in their polar (difference) form beyond, with
 //! the polar form's scalars read from tables equal bit for bit to the values the column
-//! computes step by step (`kernels::polar`). Only the order in which the values are
+//! computes step by step (`legendre::polar`). Only the order in which the values are
 //! produced differs (band by band instead of column by column), which changes none of them:
 //! rows equal `eval`'s bit for bit. Values are carried in plain range, without `eval`'s
 //! extended-range exponent; that is exact (all its scalings are by powers of two) as long
@@ -29,7 +29,7 @@
 //! recurrence still needs move to the front (for `lmax <= 18` a tile holds every band and is
 //! written once). Writing a tile out is [`Lane::transpose`].
 //!
-//! Stack: one [`Tile`], `TILE_CAP + 4 (POLAR_LMAX + 1)` = 516 lane vectors (16.1 KiB for
+//! Stack: one [`Tile`], `TILE_CAP + 4 (POLAR_LMAX + 1)` = 644 lane vectors (20.1 KiB for
 //! eight `f32` or four `f64` lanes), held by the caller across tiles.
 //!
 //! **Debug builds.** The kernels are forced inline only when debug assertions are off: an
@@ -45,7 +45,7 @@ use super::l2::Slot;
 use super::lane::{Lane, MAX_W};
 
 /// Whether this target runs the lane kernels of `kernels::tile` (hosts with SIMD units and
-/// ample stack: a batch holds a 16.1 KiB tile, one direction up to 4.1 KiB). Elsewhere
+/// ample stack: a batch holds a 20.1 KiB tile, one direction up to 5 KiB). Elsewhere
 /// (microcontrollers) every band limit above 2 takes the compact recurrence, which needs
 /// neither the stack nor the code of the unrolled kernels.
 pub const TILED: bool = cfg!(any(target_arch = "x86_64", target_arch = "aarch64"));
@@ -54,10 +54,10 @@ pub const TILED: bool = cfg!(any(target_arch = "x86_64", target_arch = "aarch64"
 /// [`TILED`] targets, 32 elsewhere, where nothing runs them).
 pub const TILE_LMAX: usize = if TILED { 64 } else { 32 };
 
-/// Largest band limit of the polar-form tiles, whose scalars `kernels::polar` tabulates
-/// (beyond it the f32 scalars pass the range in which the one-direction path keeps them
-/// unscaled). Above it, directions with `|z| > POLE_X` take the one-direction path.
-pub const POLAR_LMAX: usize = super::polar::POLAR_LMAX;
+/// Largest band limit of the polar-form tiles: that of the table of their scalars
+/// (`legendre::polar`). Above it, directions with `|z| > POLE_X` take the one-direction
+/// path.
+pub const POLAR_LMAX: usize = crate::legendre::polar::POLAR_LMAX;
 
 /// Polar column states in a full [`Tile`]: two per column `m <= POLAR_LMAX`.
 pub const TILE_COLS: usize = 2 * (POLAR_LMAX + 1);

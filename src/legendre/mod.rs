@@ -11,6 +11,7 @@
 //! [`Error::Overflow`] when the result does not fit the type (f64 near l = 150 for m ~ l).
 
 mod complex;
+pub(crate) mod polar;
 pub(crate) mod recurrence;
 
 pub use complex::{Complex, ylm};

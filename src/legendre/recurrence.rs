@@ -37,6 +37,8 @@ use crate::real::internals::Internals;
 /// nothing and spare two square roots and a division per coefficient up to band 64; 32
 /// elsewhere (microcontrollers), where flash is scarce.
 pub(crate) const TABLE_LMAX: usize = if crate::kernels::tile::TILED { 64 } else { 32 };
+/// Whether the polar form reads its scalars from `polar`'s table (on the same hosts).
+const TABLE_POLAR: bool = crate::kernels::tile::TILED;
 /// Entries of the triangular table: one per `(l, m)` with `0 <= m <= l <= TABLE_LMAX`.
 pub(crate) const TABLE_LEN: usize = (TABLE_LMAX + 1) * (TABLE_LMAX + 2) / 2;
 
@@ -136,6 +138,17 @@ macro_rules! impl_internals {
             }
 
             #[inline(always)]
+            fn exp2i(e: i32) -> Option<Self> {
+                // Biased exponents 1..=2 bias are the normal numbers.
+                let biased = e + $bias;
+                if (1..=2 * $bias).contains(&biased) {
+                    Some($t::from_bits((biased as $bits) << $mant_bits))
+                } else {
+                    None
+                }
+            }
+
+            #[inline(always)]
             fn rsqrt_seed(self) -> Self {
                 $t::from_bits(($magic as $bits).wrapping_sub(self.to_bits() >> 1))
             }
@@ -154,7 +167,7 @@ impl_internals!(
     0x5fe6_eb50_c7b5_37a9u64,
     4,
     TABLE_F64,
-    crate::kernels::polar::POLAR_F64
+    super::polar::POLAR_F64
 );
 impl_internals!(
     f32,
@@ -167,7 +180,7 @@ impl_internals!(
     0x5f37_5a86u32,
     3,
     TABLE_F32,
-    crate::kernels::polar::POLAR_F32
+    super::polar::POLAR_F32
 );
 
 // Renormalized mantissas stay within 2^(+-2 SCALE_STEP) and the recurrences grow them by
@@ -309,13 +322,17 @@ fn max_abs<T: Real, const W: usize>(v: &[T; W]) -> T {
     m
 }
 
-/// `v * 2^e`, skipping the work when the result must be zero.
+/// `v * 2^e`, skipping the work when the result must be zero. A product with a normal
+/// `2^e` is rounded once, as `scalbn` rounds it (exact unless the result is subnormal);
+/// `scalbn` itself (a call) serves the exponents beyond.
 #[inline(always)]
 pub(crate) fn unscale<T: Real>(v: T, e: i32) -> T {
     if e == 0 {
         v
     } else if e < T::ZERO_BELOW_EXP {
         T::ZERO
+    } else if let Some(f) = T::exp2i(e) {
+        v * f
     } else {
         v.scalbn(e)
     }
@@ -425,6 +442,11 @@ fn column_step<T: Real, const W: usize>(ax: T, b: T, p1: &mut [T; W], p2: &mut [
 /// where the large, nearly cancelling terms are gone: errors grow like `l` ulp again.
 /// `S_l` and `(g, d)` are renormalized by powers of two into the shared exponent. For
 /// `x < 0` the column runs at `|x|` and band `l` takes the parity sign `(-1)^(l-m)`.
+///
+/// `alpha`, `beta` and `S_l` (a division and a square root per step, in a chain through
+/// `S`) are read from `polar`'s table up to its band limit on the hosts that run the lane
+/// kernels (elsewhere the table stays out of flash), its `S_l` times the power of two the
+/// renormalizations have applied (the same bits: see `polar`).
 #[inline(always)]
 fn column_polar<T: Real, const W: usize>(
     lmax: usize,
@@ -439,21 +461,36 @@ fn column_polar<T: Real, const W: usize>(
     let mut d = [T::ZERO; W];
     let mut e = seed.exp;
     let mut s = T::ONE;
+    // The power of two applied to `s` so far, for the table's unscaled entries.
+    let mut s_scale = T::ONE;
+    let table = T::polar_table();
     emit(m, seed);
     for l in m + 1..=lmax {
         let (l64, m64) = (l as u64, m as u64);
-        let inv = T::ONE / T::from_u64(l64 + m64);
-        let alpha = T::from_u64(2 * l64 - 1) * inv;
-        let beta = T::from_u64(l64 - 1 - m64) * inv;
+        let (alpha, beta) = match table.get(l * (l + 1) / 2 + m) {
+            Some(&[alpha, beta, s_table]) if TABLE_POLAR && l <= super::polar::POLAR_LMAX => {
+                s = s_table * s_scale;
+                (alpha, beta)
+            }
+            _ => {
+                let inv = T::ONE / T::from_u64(l64 + m64);
+                s *= (T::from_u64((2 * l64 + 1) * (l64 + m64))
+                    / T::from_u64((2 * l64 - 1) * (l64 - m64)))
+                .sqrt();
+                (
+                    T::from_u64(2 * l64 - 1) * inv,
+                    T::from_u64(l64 - 1 - m64) * inv,
+                )
+            }
+        };
         let alpha_u = alpha * u;
         for i in 0..W {
             d[i] = beta * d[i] - alpha_u * g[i];
             g[i] += d[i];
         }
-        s *= (T::from_u64((2 * l64 + 1) * (l64 + m64)) / T::from_u64((2 * l64 - 1) * (l64 - m64)))
-            .sqrt();
         if s > T::SCALE_UP {
             s *= T::SCALE_DOWN;
+            s_scale *= T::SCALE_DOWN;
             e += T::SCALE_STEP;
         }
         let mag = max_abs(&g).max(max_abs(&d));
@@ -529,6 +566,32 @@ pub(crate) fn qn<T: Real>(l: usize, mu: usize, x: T, s: T) -> Ext<T, 1> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `unscale` multiplies by `2^e` where that power is normal: the same bits as `scalbn`,
+    /// subnormal results included, for mantissas across the renormalized range.
+    fn unscale_is_scalbn<T: Real>() {
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        for i in 0..4000u32 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let frac = T::from_f64(1.0 + (s >> 11) as f64 / (1u64 << 53) as f64);
+            let sign = if i % 2 == 0 { T::ONE } else { -T::ONE };
+            let v = sign * frac.scalbn((i % 97) as i32 - 2 * T::SCALE_STEP);
+            for e in T::ZERO_BELOW_EXP..T::MAX_EXP {
+                let (got, want) = (unscale(v, e), v.scalbn(e));
+                if want.is_finite() {
+                    assert_eq!(got.to_f64().to_bits(), want.to_f64().to_bits(), "{e}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn unscale_equals_scalbn() {
+        unscale_is_scalbn::<f32>();
+        unscale_is_scalbn::<f64>();
+    }
 
     #[test]
     fn const_sqrt_is_within_one_ulp() {

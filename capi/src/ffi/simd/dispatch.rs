@@ -181,7 +181,7 @@ pub(crate) fn l2_rows<T: Real>(dirs: &[[T; 3]], out: &mut [MaybeUninit<T>]) {
     k::l2_rows(dirs, out);
 }
 
-/// The basis at `dirs[i] / |dirs[i]|` into row `i` of `out` for `3 <= lmax <= 32` (the
+/// The basis at `dirs[i] / |dirs[i]|` into row `i` of `out` for `3 <= lmax <= TILE_LMAX` (the
 /// tiled kernels of `spharm::internal::kernels::tile`, `spharm::eval`'s bits): with AVX2 +
 /// FMA in eight `f32` or four `f64` lanes of [`super::lanes`], else the baseline build's
 /// arrays. Every direction must be valid (the caller checked).
@@ -234,8 +234,8 @@ fn eval_rows_f64_avx2(lmax: usize, dirs: &[[f64; 3]], out: &mut [MaybeUninit<f64
     k::tile::eval_batch_rows::<f64, super::lanes::F64x4, _>(lmax, dirs, out, fallback);
 }
 
-/// Irradiance at many normals (`spharm::internal::irradiance_batch_slots`: the Lambert
-/// factors folded into the coefficients, the basis kernels summed against them): with
+/// Irradiance at many normals (`spharm::internal::irradiance_batch_slots`: the basis
+/// kernels summed against the coefficients times the Lambert factors): with
 /// AVX2 and FMA in eight `f32` or four `f64` lanes of [`super::lanes`], else the baseline
 /// build's arrays. The light must be checked and exactly `(lmax+1)^2` long, every normal
 /// valid (`spharm::internal::irradiance_batch_with` passes only such calls on).

@@ -1,5 +1,6 @@
 //! The scalars of the polar (difference) form of the column recurrence,
-//! `legendre::recurrence::column_polar`, tabulated at compile time for `l <= POLAR_LMAX`.
+//! `legendre::recurrence::column_polar`, tabulated at compile time for `l <= POLAR_LMAX`
+//! (the coefficient table's band limit).
 //!
 //! For `0 <= m < l` that form needs, per step,
 //!
@@ -12,15 +13,20 @@
 //! those values: every product, quotient and square root below is the IEEE operation the
 //! run-time code performs (const evaluation of `+ - * /` is IEEE-exact in Rust, and the
 //! square roots are correctly rounded by [`sqrt_f32`] and [`sqrt_f64`], as libm's are), so a
-//! column read from the table and one computed step by step agree bit for bit. The lane
-//! kernels use it so that polar directions cost no square root or division per step.
-//! `s_lm` stays below `2^SCALE_STEP` for `l <= 32` in both precisions (checked at compile
-//! time), so the run-time renormalization of `s` never applies within the table.
+//! column read from the table and one computed step by step agree bit for bit. The column
+//! recurrence and the lane kernels read it, so that polar directions cost no square root or
+//! division per step.
+//!
+//! The table holds `s_lm` unscaled. The column renormalizes its `s` by `2^-SCALE_STEP` when
+//! it passes `2^SCALE_STEP` (f32 from band 33); a power-of-two scaling of a normal number
+//! commutes with rounding, so the renormalized `s` is the table's entry times the same
+//! power of two, and the column applies that scale to the entries it reads. `s_lm` stays
+//! below `2^64` for `l <= 64` (checked at compile time), far inside both types.
 
 use crate::legendre::recurrence::sqrt_const;
 
-/// Degrees of the table: those of the lane kernels (`kernels::tile::TILE_LMAX`).
-pub(crate) const POLAR_LMAX: usize = 32;
+/// Degrees of the table: those of the coefficient table (`recurrence::TABLE_LMAX`).
+pub(crate) const POLAR_LMAX: usize = super::recurrence::TABLE_LMAX;
 /// Entries of the triangular table, one per `(l, m)` with `0 <= m <= l <= POLAR_LMAX`.
 const POLAR_LEN: usize = (POLAR_LMAX + 1) * (POLAR_LMAX + 2) / 2;
 
@@ -73,7 +79,7 @@ pub(crate) const fn sqrt_f64(v: f64) -> f64 {
 }
 
 macro_rules! build {
-    ($name:ident, $t:ty, $sqrt:path, $scale_up:expr) => {
+    ($name:ident, $t:ty, $sqrt:path) => {
         const fn $name() -> [[$t; 3]; POLAR_LEN] {
             let mut t = [[0.0 as $t; 3]; POLAR_LEN];
             let mut m = 0;
@@ -88,8 +94,8 @@ macro_rules! build {
                     let ratio =
                         ((2 * l64 + 1) * (l64 + m64)) as $t / ((2 * l64 - 1) * (l64 - m64)) as $t;
                     s *= $sqrt(ratio);
-                    // The run-time column would renormalize s here: not within the table.
-                    assert!(s <= $scale_up);
+                    // Unscaled (module docs), and far from the type's range.
+                    assert!(s <= 18_446_744_073_709_551_616.0);
                     t[l * (l + 1) / 2 + m] = [alpha, beta, s];
                     l += 1;
                 }
@@ -99,8 +105,8 @@ macro_rules! build {
         }
     };
 }
-build!(build_f32, f32, sqrt_f32, 4_294_967_296.0);
-build!(build_f64, f64, sqrt_f64, 1.157_920_892_373_162e77);
+build!(build_f32, f32, sqrt_f32);
+build!(build_f64, f64, sqrt_f64);
 
 /// `[alpha_lm, beta_lm, s_lm]` in f32, triangular index `l (l+1)/2 + m`, `m < l`.
 pub(crate) static POLAR_F32: [[f32; 3]; POLAR_LEN] = build_f32();
