@@ -370,7 +370,7 @@ pub(crate) fn column<T: Real, const W: usize>(
     emit: impl FnMut(usize, Ext<T, W>),
 ) {
     if x.abs() > T::POLE_X {
-        column_polar(lmax, m, x, u, seed, emit);
+        column_polar::<T, W, TABLE_POLAR>(lmax, m, x, u, seed, emit);
     } else {
         column_standard(lmax, m, x, seed, emit);
     }
@@ -448,7 +448,7 @@ fn column_step<T: Real, const W: usize>(ax: T, b: T, p1: &mut [T; W], p2: &mut [
 /// kernels (elsewhere the table stays out of flash), its `S_l` times the power of two the
 /// renormalizations have applied (the same bits: see `polar`).
 #[inline(always)]
-fn column_polar<T: Real, const W: usize>(
+fn column_polar<T: Real, const W: usize, const TABLE: bool>(
     lmax: usize,
     m: usize,
     x: T,
@@ -468,7 +468,7 @@ fn column_polar<T: Real, const W: usize>(
     for l in m + 1..=lmax {
         let (l64, m64) = (l as u64, m as u64);
         let (alpha, beta) = match table.get(l * (l + 1) / 2 + m) {
-            Some(&[alpha, beta, s_table]) if TABLE_POLAR && l <= super::polar::POLAR_LMAX => {
+            Some(&[alpha, beta, s_table]) if TABLE && l <= super::polar::POLAR_LMAX => {
                 s = s_table * s_scale;
                 (alpha, beta)
             }
@@ -585,6 +585,38 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The polar column reading the table against the one computing every step, bit for
+    /// bit (mantissas and exponents), across the table's band limit and the f32
+    /// renormalizations of `S_l` (from band 33).
+    fn polar_table_column_is_the_computed_one<T: Real>() {
+        let lmax = super::super::polar::POLAR_LMAX + 8;
+        for x in [0.9001, 0.93, 0.97, 0.995, 0.99999, -0.95, -0.9999] {
+            let x = T::from_f64(x);
+            let s2 = T::ONE - x * x;
+            let u = s2 / (T::ONE + x.abs());
+            for m in 0..=lmax {
+                let seed = Ext {
+                    mant: [T::from_f64(0.75), T::from_f64(-0.5)],
+                    exp: -T::SCALE_STEP * (m as i32 / 8),
+                };
+                let mut a = [(0, [0u64; 2]); 80];
+                let mut b = a;
+                let fill = |out: &mut [(i32, [u64; 2]); 80], l: usize, v: Ext<T, 2>| {
+                    out[l] = (v.exp, v.mant.map(|t| t.to_f64().to_bits()));
+                };
+                column_polar::<T, 2, true>(lmax, m, x, u, seed, |l, v| fill(&mut a, l, v));
+                column_polar::<T, 2, false>(lmax, m, x, u, seed, |l, v| fill(&mut b, l, v));
+                assert_eq!(a, b, "m {m} x {}", x.to_f64());
+            }
+        }
+    }
+
+    #[test]
+    fn polar_column_reads_the_table_bit_for_bit() {
+        polar_table_column_is_the_computed_one::<f32>();
+        polar_table_column_is_the_computed_one::<f64>();
     }
 
     #[test]
