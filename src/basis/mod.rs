@@ -99,9 +99,8 @@ fn normalize_checked<T: Real>(dir: [T; 3]) -> Result<[T; 3], Error> {
 /// the route once, by `lmax`: the closed forms for `lmax <= 2`; on [`TILED`] targets the
 /// lane kernel of `kernels::tile` with one lane (band by band, so that its values do not
 /// wait on each other), which computes `real_basis_with`'s values bit for bit, for
-/// `3 <= lmax <= 10` (unrolled per band limit) and in f32 up to `lmax` 64; otherwise, near
-/// the poles where that needs extended range, and at `|z| > POLE_X` above the polar tiles'
-/// `lmax` 32, `real_basis_with` itself. (In f64 the column recurrence is the faster one
+/// `3 <= lmax <= 10` (unrolled per band limit) and in f32 up to `lmax` 64; otherwise, and
+/// near the poles where that needs extended range, `real_basis_with` itself. (In f64 the column recurrence is the faster one
 /// above the unrolled band limits: 1.3 against 1.6 us at `lmax` 32 on x86-64; in f32 the
 /// tile is, 1.3 against 1.7 us, as its extended range renormalizes more often.)
 #[doc(hidden)]
@@ -281,9 +280,8 @@ pub fn eval_unit<T: Real>(lmax: usize, dir: [T; 3], out: &mut [T]) -> Result<(),
 /// Vectorized across directions (chunks of 8 in SIMD lanes) for `lmax <= 2` and
 /// `3 <= lmax <= 64` (on x86-64 and aarch64) when every direction has an ordinary length
 /// (squared norm within `2^+-32` in f32, `2^+-256` in f64); otherwise, and for the other
-/// band limits, one direction at a time (above `lmax` 32 also the directions with `|z|`
-/// above 0.9 in f32, 0.99 in f64). At `lmax <= 2` the square root is a vectorizable reciprocal square
-/// root (within 2 ulp), so rows differ from [`eval`] by at most 4 ulp of the band norm
+/// band limits, and for the directions closest to the poles, one direction at a time. At
+/// `lmax <= 2` the square root is a vectorizable reciprocal square root (within 2 ulp), so rows differ from [`eval`] by at most 4 ulp of the band norm
 /// (and the rows of `lmax = 1` are those of `lmax = 2` cut short, bit for bit);
 /// for `3 <= lmax <= 64` they equal [`eval`]'s bit for bit (`tests/kernels.rs`).
 ///
