@@ -207,7 +207,11 @@ impl<T: Real, S: Slot<T>> Fallback<T, S> for OneDirection {
 /// `dir` need not be unit: it is normalized (see the module docs for the input rules).
 /// Cost: `(lmax+1)^2` multiply-adds plus two square roots and a division per coefficient
 /// above band 64 (on x86-64 and aarch64; above band 32 elsewhere, where the coefficient
-/// table is kept small); for `lmax <= 2`, the closed forms.
+/// table is kept small); for `lmax <= 2`, the closed forms. There, on targets whose square
+/// root is software rather than one instruction (without SSE2 or AArch64 NEON: Cortex-M,
+/// RISC-V), `1/|dir|` is a reciprocal square root refined by Newton steps (within 2 ulp, a
+/// few multiplications instead of libm's `sqrt` and a division), as in [`eval_batch`], whose
+/// rows it then equals bit for bit.
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::LmaxTooLarge`] for `lmax > LMAX_LIMIT`,

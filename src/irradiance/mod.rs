@@ -368,31 +368,42 @@ pub fn eval_batch_into<'a, T: Real>(
     normals: &[[T; 3]],
     out: impl FnOnce(usize) -> Result<&'a mut [T], Error>,
 ) -> Result<(), Error> {
-    eval_batch_with(lmax, light, normals, out, |lmax, light, normals, out| {
-        if core::mem::size_of::<T>() == 4 {
-            batch_slots::<T, Simd<T, 8>, T>(lmax, light, normals, out);
-        } else {
-            batch_slots::<T, Simd<T, 4>, T>(lmax, light, normals, out);
-        }
-    })
+    let ordinary = l2::all_ordinary(normals);
+    eval_batch_with(
+        lmax,
+        light,
+        normals,
+        ordinary,
+        out,
+        |lmax, light, normals, out| {
+            if core::mem::size_of::<T>() == 4 {
+                batch_slots::<T, Simd<T, 8>, T>(lmax, light, normals, ordinary, out);
+            } else {
+                batch_slots::<T, Simd<T, 4>, T>(lmax, light, normals, ordinary, out);
+            }
+        },
+    )
 }
 
 /// [`eval_batch_into`] with the kernel supplied: once every check has passed,
 /// `kernel(lmax, light, normals, out)` writes the irradiance (the C ABI passes
 /// [`batch_slots`] built for its run-time selected lanes). Coefficients beyond the range
 /// bound never reach the kernel: they go one normal at a time through [`eval`].
+/// `ordinary` is [`l2::all_ordinary`]`(normals)`, which the caller computes with its own
+/// lanes (and hands to the kernel too), so that the pass runs once.
 #[doc(hidden)]
 pub fn eval_batch_with<'a, T: Real>(
     lmax: usize,
     light: &[T],
     normals: &[[T; 3]],
+    ordinary: bool,
     out: impl FnOnce(usize) -> Result<&'a mut [T], Error>,
     kernel: impl FnOnce(usize, &[T], &[[T; 3]], &mut [T]),
 ) -> Result<(), Error> {
     let light = prefix(light, checked_count(lmax)?)?;
     check_finite(light)?;
     // Ordinary normals are valid by their squared norm alone.
-    if !l2::all_ordinary(normals) {
+    if !ordinary {
         for &n in normals {
             normalize(n)?;
         }
@@ -421,8 +432,9 @@ pub fn eval_batch_with<'a, T: Real>(
 }
 
 /// [`eval_batch`] after its checks (`light` exactly `(lmax+1)^2` long and finite, every
-/// normal valid), into slots: lanes `V` for `3 <= lmax <= TILE_LMAX` on [`TILED`] targets
-/// (`lmax` the contributing band limit), one normal at a time otherwise. For the C ABI
+/// normal valid, `ordinary` = [`l2::all_ordinary`]`(normals)`), into slots: the quadratic
+/// form at `lmax <= 2` when `ordinary`, lanes `V` for `3 <= lmax <= TILE_LMAX` on [`TILED`]
+/// targets (`lmax` the contributing band limit), one normal at a time otherwise. For the C ABI
 /// crate, which instantiates it with its own lanes and output slots; not a stable API.
 #[doc(hidden)]
 #[cfg_attr(not(debug_assertions), inline(always))]
@@ -430,6 +442,7 @@ pub fn batch_slots<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
     lmax: usize,
     light: &[T],
     normals: &[[T; 3]],
+    ordinary: bool,
     out: &mut [S],
 ) {
     let Some(lmax) = contributing_lmax(lmax, light) else {
@@ -438,7 +451,7 @@ pub fn batch_slots<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
         }
         return;
     };
-    if lmax <= 2 && l2::all_ordinary(normals) {
+    if lmax <= 2 && ordinary {
         match lmax {
             0 => batch_l2::<T, S, 1>(light, normals, out),
             1 => batch_l2::<T, S, 4>(light, normals, out),
@@ -468,7 +481,7 @@ fn batch_l2<T: Real, S: Slot<T>, const N: usize>(light: &[T], normals: &[[T; 3]]
     for (p, &l) in planar.iter_mut().zip(light).take(N) {
         *p = l;
     }
-    l2::RgbPoly::new(&planar).first_normalized(normals, out);
+    l2::RgbPoly::new(&planar).first_normalized::<S, N>(normals, out);
 }
 
 /// [`eval_batch`] through the lane kernels for `3 <= lmax <= TILE_LMAX` (`lmax` the

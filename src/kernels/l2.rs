@@ -83,11 +83,27 @@ pub fn safe_norm2<T: Real>(dir: [T; 3]) -> Option<T> {
     (r2 >= T::SCALE_DOWN && r2 <= T::SCALE_UP).then_some(r2)
 }
 
+/// Whether libm's square root is one instruction on this target: SSE2 or AArch64 NEON, the
+/// targets where libm itself takes the instruction. Elsewhere (Cortex-M, RISC-V, x86
+/// without SSE2) it is a software routine that costs more than the whole l <= 2 basis.
+pub const HARDWARE_SQRT: bool = cfg!(any(
+    target_feature = "sse2",
+    all(
+        any(target_arch = "aarch64", target_arch = "arm64ec"),
+        target_feature = "neon"
+    )
+));
+
 /// [`eval_l2`](crate::eval_l2) at `dir / |dir|` for a direction whose squared norm `r2` passed
-/// [`safe_norm2`]: band 1 scales by `1/r`, band 2 by `1/r^2`, and `1/r = sqrt(r2) / r2` is
-/// formed from a square root and a division that run in parallel (no `sqrt` then divide).
+/// [`safe_norm2`]: band 1 scales by `1/r`, band 2 by `1/r^2`. Where the square root is an
+/// instruction ([`HARDWARE_SQRT`]), `1/r = sqrt(r2) / r2` is formed from a square root and
+/// a division that run in parallel (no `sqrt` then divide); elsewhere it is [`rsqrt`]
+/// (within 2 ulp, a few multiplications), which makes this [`l2_normalized`] bit for bit.
 #[inline(always)]
 pub fn l2_normalized_r2<T: Real>(dir: [T; 3], r2: T) -> [T; 9] {
+    if !HARDWARE_SQRT {
+        return l2_scaled(dir, rsqrt(r2));
+    }
     let [x, y, z] = dir;
     let inv_r2 = T::ONE / r2;
     let inv_r = r2.sqrt() * inv_r2;
@@ -173,9 +189,19 @@ impl<T: Real> Slot<T> for MaybeUninit<T> {
 pub fn rsqrt<T: Real>(r2: T) -> T {
     let half_r2 = T::HALF * r2;
     let three_halves = T::from_f64(1.5);
+    let step = |y: T| y * (three_halves - half_r2 * y * y);
+    // Written out rather than looped: at opt-level "s" the loop stays a loop, and its
+    // counter costs a fifth of the Cortex-M's l <= 2 basis.
+    const { assert!(T::RSQRT_STEPS >= 1 && T::RSQRT_STEPS <= 4) };
     let mut y = r2.rsqrt_seed();
-    for _ in 1..T::RSQRT_STEPS {
-        y = y * (three_halves - half_r2 * y * y);
+    if T::RSQRT_STEPS >= 2 {
+        y = step(y);
+    }
+    if T::RSQRT_STEPS >= 3 {
+        y = step(y);
+    }
+    if T::RSQRT_STEPS >= 4 {
+        y = step(y);
     }
     y + y * (T::HALF - half_r2 * y * y)
 }
@@ -413,13 +439,21 @@ impl<T: Real> RgbPoly<T> {
     }
 
     /// The first channel at `d inv`, where `inv = 1 / |d|`: the linear terms scaled by `inv`
-    /// and the quadratic ones by `inv^2`, so the normal is never formed.
+    /// and the quadratic ones by `inv^2`, so the normal is never formed. Only the terms of
+    /// the first `N` coefficients (1, 4 or 9: `lmax` 0, 1 or 2) are formed; the others must
+    /// be zero.
     #[must_use]
     #[inline(always)]
-    pub fn first_scaled(&self, d: [T; 3], inv: T) -> T {
+    pub fn first_scaled<const N: usize>(&self, d: [T; 3], inv: T) -> T {
         let [x, y, z] = d;
         let c = &self.c[0];
+        if N <= 1 {
+            return c[0];
+        }
         let lin = c[1] * y + c[2] * z + c[3] * x;
+        if N <= 4 {
+            return c[0] + inv * lin;
+        }
         let quad = c[4] * (x * y)
             + c[5] * (y * z)
             + c[6] * (z * z)
@@ -428,11 +462,11 @@ impl<T: Real> RgbPoly<T> {
         c[0] + inv * (lin + inv * quad)
     }
 
-    /// `out[i]` = [`first_scaled`](Self::first_scaled)`(normals[i], 1 / |normals[i]|)`,
+    /// `out[i]` = [`first_scaled`](Self::first_scaled)`::<N>(normals[i], 1 / |normals[i]|)`,
     /// [`rsqrt`]s taken [`LANES`] at a time. Every squared norm must lie in
     /// `[2^-STEP, 2^STEP]` (see [`all_ordinary`]).
     #[inline(always)]
-    pub fn first_normalized<S: Slot<T>>(&self, normals: &[[T; 3]], out: &mut [S]) {
+    pub fn first_normalized<S: Slot<T>, const N: usize>(&self, normals: &[[T; 3]], out: &mut [S]) {
         // Both cut to the same length first, so that the chunks and the tails pair up.
         let count = normals.len().min(out.len());
         let (Some(normals), Some(out)) = (normals.get(..count), out.get_mut(..count)) else {
@@ -455,13 +489,13 @@ impl<T: Real> RgbPoly<T> {
             }
             let mut e = [T::ZERO; LANES];
             for ((e, &d), &i) in e.iter_mut().zip(n).zip(&inv) {
-                *e = self.first_scaled(d, i);
+                *e = self.first_scaled::<N>(d, i);
             }
             S::set_row(o, e);
         }
         for (o, &d) in oc.into_remainder().iter_mut().zip(nc.remainder()) {
             let [x, y, z] = d;
-            o.set(self.first_scaled(d, rsqrt(x * x + y * y + z * z)));
+            o.set(self.first_scaled::<N>(d, rsqrt(x * x + y * y + z * z)));
         }
     }
 
@@ -478,6 +512,44 @@ impl<T: Real> RgbPoly<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The one-direction closed form is the batch's `rsqrt` form, bit for bit, where the
+    /// square root is software; where it is an instruction the two differ by a few ulp of
+    /// the band norm (here: within 4 ulp of each band's `sqrt((2l+1)/(4 pi))`).
+    #[test]
+    fn normalized_r2_is_the_rsqrt_form_or_within_4_ulp() {
+        fn case<T: Real>(d: [T; 3]) {
+            let Some(r2) = safe_norm2(d) else {
+                panic!("{:?} not ordinary", d.map(T::to_f64));
+            };
+            let (a, b) = (l2_normalized_r2(d, r2), l2_normalized(d));
+            for k in 0..9 {
+                let (a, b) = (a[k].to_f64(), b[k].to_f64());
+                if HARDWARE_SQRT {
+                    let band = [0.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0, 2.0, 2.0][k];
+                    let norm = libm::sqrt((2.0 * band + 1.0) / (4.0 * core::f64::consts::PI));
+                    let ulp = T::EPSILON.to_f64() * norm;
+                    assert!((a - b).abs() <= 4.0 * ulp, "{k}: {a} {b}");
+                } else {
+                    assert_eq!(a.to_bits(), b.to_bits(), "{k}");
+                }
+            }
+        }
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..2000 {
+            let mut next = || {
+                s ^= s << 13;
+                s ^= s >> 7;
+                s ^= s << 17;
+                (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+            };
+            // Lengths from 2^-12 to 2^12, both precisions.
+            let scale = libm::exp2((12.0 * next()).round());
+            let d = [next() * scale, next() * scale, next() * scale];
+            case::<f64>(d);
+            case::<f32>(d.map(|c| c as f32));
+        }
+    }
 
     /// Each constant is the f64 nearest its closed form: the reference digits are mpmath's
     /// at 30 significant digits, parsed with correct rounding.
@@ -515,7 +587,7 @@ mod tests {
         for (count, slots) in [(20, 12), (12, 20)] {
             let mut buf = [f64::NAN; 20];
             let out = &mut buf[..slots];
-            poly.first_normalized(&normals[..count], out);
+            poly.first_normalized::<_, 9>(&normals[..count], out);
             for (i, &o) in out.iter().enumerate() {
                 if i < count.min(slots) {
                     assert!((o - want(normals[i])).abs() < 1e-14, "{count} {slots} {i}");

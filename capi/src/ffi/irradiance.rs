@@ -54,17 +54,22 @@ unsafe fn irradiance_batch_impl<T: Real>(
         return Err(SPHARM_ERR_NON_FINITE);
     }
     let (normals, _) = normals.as_chunks::<3>();
+    // One validation pass, in the run-time selected lanes; the kernel reuses its answer.
+    let ordinary = super::simd::dispatch::all_ordinary(normals);
     // `out` is zeroed and handed over only once every check (the range included) passed.
     to_status(spharm::internal::irradiance_batch_with(
         lmax as usize,
         light,
         normals,
+        ordinary,
         |k| {
             // SAFETY: out holds out_len >= count_normals = k elements (checked above).
             unsafe { out.zeroed(k) }
                 .map_err(|_| spharm::Error::BufferTooSmall { needed: k, got: 0 })
         },
-        super::simd::dispatch::irradiance_rows,
+        |lmax, light, normals, out| {
+            super::simd::dispatch::irradiance_rows(lmax, light, normals, ordinary, out);
+        },
     ))
 }
 

@@ -238,11 +238,13 @@ fn eval_rows_f64_avx2(lmax: usize, dirs: &[[f64; 3]], out: &mut [MaybeUninit<f64
 /// kernels summed against the coefficients times the Lambert factors): with
 /// AVX2 and FMA in eight `f32` or four `f64` lanes of [`super::lanes`], else the baseline
 /// build's arrays. The light must be checked and exactly `(lmax+1)^2` long, every normal
-/// valid (`spharm::internal::irradiance_batch_with` passes only such calls on).
+/// valid (`spharm::internal::irradiance_batch_with` passes only such calls on), and
+/// `ordinary` = [`all_ordinary`]`(normals)`.
 pub(crate) fn irradiance_rows<T: Real>(
     lmax: usize,
     light: &[T],
     normals: &[[T; 3]],
+    ordinary: bool,
     out: &mut [T],
 ) {
     #[cfg(target_arch = "x86_64")]
@@ -255,7 +257,7 @@ pub(crate) fn irradiance_rows<T: Real>(
                 let n =
                     core::slice::from_raw_parts(normals.as_ptr().cast::<[f32; 3]>(), normals.len());
                 let o = core::slice::from_raw_parts_mut(out.as_mut_ptr().cast::<f32>(), out.len());
-                irradiance_f32_avx2(lmax, l, n, o);
+                irradiance_f32_avx2(lmax, l, n, ordinary, o);
             }
         } else {
             // SAFETY: as above, an 8-byte `T` is f64.
@@ -264,35 +266,47 @@ pub(crate) fn irradiance_rows<T: Real>(
                 let n =
                     core::slice::from_raw_parts(normals.as_ptr().cast::<[f64; 3]>(), normals.len());
                 let o = core::slice::from_raw_parts_mut(out.as_mut_ptr().cast::<f64>(), out.len());
-                irradiance_f64_avx2(lmax, l, n, o);
+                irradiance_f64_avx2(lmax, l, n, ordinary, o);
             }
         }
         return;
     }
     if core::mem::size_of::<T>() == 4 {
         spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 8>, T>(
-            lmax, light, normals, out,
+            lmax, light, normals, ordinary, out,
         );
     } else {
         spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 4>, T>(
-            lmax, light, normals, out,
+            lmax, light, normals, ordinary, out,
         );
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn irradiance_f32_avx2(lmax: usize, light: &[f32], normals: &[[f32; 3]], out: &mut [f32]) {
+fn irradiance_f32_avx2(
+    lmax: usize,
+    light: &[f32],
+    normals: &[[f32; 3]],
+    ordinary: bool,
+    out: &mut [f32],
+) {
     spharm::internal::irradiance_batch_slots::<f32, super::lanes::F32x8, f32>(
-        lmax, light, normals, out,
+        lmax, light, normals, ordinary, out,
     );
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn irradiance_f64_avx2(lmax: usize, light: &[f64], normals: &[[f64; 3]], out: &mut [f64]) {
+fn irradiance_f64_avx2(
+    lmax: usize,
+    light: &[f64],
+    normals: &[[f64; 3]],
+    ordinary: bool,
+    out: &mut [f64],
+) {
     spharm::internal::irradiance_batch_slots::<f64, super::lanes::F64x4, f64>(
-        lmax, light, normals, out,
+        lmax, light, normals, ordinary, out,
     );
 }
 
@@ -656,7 +670,7 @@ mod tests {
                 .collect();
             let (a, b) = both(|| {
                 let mut out = std::vec![T::from_f64(7.0); normals.len()];
-                irradiance_rows(lmax, &light, normals, &mut out);
+                irradiance_rows(lmax, &light, normals, all_ordinary(normals), &mut out);
                 out
             });
             for (i, &d) in normals.iter().enumerate() {
