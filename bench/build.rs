@@ -11,16 +11,29 @@
 //!   extracts it). Looked for in `$SPHERICART_LIB_DIR`, `bench/vendor/sphericart/lib`, then
 //!   `../target/peers/sphericart-2.0.4/sphericart/lib`. Found: linked with an rpath and the
 //!   cfg `have_sphericart` is set. Missing: the bench builds without it and prints n/a.
+//! - DirectXMath: `XMSHEvalDirection` of a DirectXMath source tree (no package registry has
+//!   it; `bench/fetch-peers.sh` says where to put one), looked for in `$DIRECTXMATH_DIR`
+//!   (relative: to the repository root), then `../target/peers/DirectXMath`. Found:
+//!   `SHMath/DirectXSH.cpp` and the loop `c/dxm.cpp` are compiled with `$CXX` (default
+//!   `c++`) `-O2 -std=c++17 -DNDEBUG`, with `c/sal` (empty SAL annotations) on the include
+//!   path, archived as `libbench_dxm.a`, linked with libstdc++, and the cfg
+//!   `have_directxmath` is set. Missing: the bench builds without it and prints n/a.
+//!   Nothing of DirectXMath is in this repository.
 
 use std::env;
 use std::path::{Path, PathBuf};
 
 fn main() {
     println!("cargo::rustc-check-cfg=cfg(have_sphericart)");
+    println!("cargo::rustc-check-cfg=cfg(have_directxmath)");
     println!("cargo::rerun-if-changed=build.rs");
     println!("cargo::rerun-if-env-changed=SPHARM_LIB_DIR");
     println!("cargo::rerun-if-env-changed=SPHERICART_LIB_DIR");
     println!("cargo::rerun-if-env-changed=CC");
+    println!("cargo::rerun-if-env-changed=CXX");
+    println!("cargo::rerun-if-env-changed=DIRECTXMATH_DIR");
+    println!("cargo::rerun-if-changed=c/dxm.cpp");
+    println!("cargo::rerun-if-changed=c/sal/sal.h");
     println!("cargo::rerun-if-changed=c/loops.c");
     println!("cargo::rerun-if-changed=../include/spharm.h");
 
@@ -132,6 +145,75 @@ fn main() {
     if let Some(dir) = &sc_dir {
         link_sphericart(dir);
     }
+
+    // ---- DirectXMath, compiled from its source tree when there is one ----
+    let mut dxm: Vec<PathBuf> = Vec::new();
+    if let Some(d) = env::var_os("DIRECTXMATH_DIR") {
+        // Relative: to the repository root, where bench/run.sh runs.
+        dxm.push(root.join(d));
+    }
+    dxm.push(root.join("target/peers/DirectXMath"));
+    match dxm
+        .into_iter()
+        .find(|d| d.join("SHMath/DirectXSH.cpp").is_file() && d.join("Inc/DirectXMath.h").is_file())
+    {
+        Some(dir) => build_directxmath(&manifest, &out, &dir),
+        None => {
+            let peers = root.join("target/peers");
+            println!("cargo::rerun-if-changed={}", peers.display());
+            println!(
+                "cargo::warning=DirectXMath not found (see bench/fetch-peers.sh: set \
+                 DIRECTXMATH_DIR or put its tree in target/peers/DirectXMath); building \
+                 without the DirectXMath peer"
+            );
+        }
+    }
+}
+
+/// Compiles DirectXMath's SHMath/DirectXSH.cpp and c/dxm.cpp into libbench_dxm.a.
+fn build_directxmath(manifest: &Path, out: &Path, dir: &Path) {
+    let dir = dir.canonicalize().unwrap();
+    for f in [
+        "SHMath/DirectXSH.cpp",
+        "SHMath/DirectXSH.h",
+        "Inc/DirectXMath.h",
+    ] {
+        println!("cargo::rerun-if-changed={}", dir.join(f).display());
+    }
+    let cxx = env::var("CXX").unwrap_or_else(|_| "c++".into());
+    let compile = |src: &Path, obj: &Path| {
+        let st = std::process::Command::new(&cxx)
+            .args(["-O2", "-std=c++17", "-DNDEBUG", "-c"])
+            .arg(src)
+            .arg("-I")
+            .arg(manifest.join("c/sal"))
+            .arg("-I")
+            .arg(dir.join("Inc"))
+            .arg("-I")
+            .arg(dir.join("SHMath"))
+            .arg("-o")
+            .arg(obj)
+            .status()
+            .expect("run the C++ compiler for DirectXMath (set CXX)");
+        assert!(st.success(), "compiling {} failed", src.display());
+    };
+    let objs = [out.join("DirectXSH.o"), out.join("dxm.o")];
+    compile(&dir.join("SHMath/DirectXSH.cpp"), &objs[0]);
+    compile(&manifest.join("c/dxm.cpp"), &objs[1]);
+    let lib = out.join("libbench_dxm.a");
+    let _ = std::fs::remove_file(&lib);
+    let st = std::process::Command::new(env::var("AR").unwrap_or_else(|_| "ar".into()))
+        .arg("crs")
+        .arg(&lib)
+        .args(&objs)
+        .status()
+        .expect("run ar");
+    assert!(st.success(), "ar failed");
+    println!("cargo::rustc-link-lib=static=bench_dxm");
+    // DirectXSH.cpp is C++ (its noexcept functions refer to the C++ personality routine).
+    println!("cargo::rustc-link-lib=dylib=stdc++");
+    println!("cargo::rustc-cfg=have_directxmath");
+    println!("cargo::rustc-env=DIRECTXMATH_DIR_USED={}", dir.display());
 }
 
 fn link_sphericart(dir: &Path) {

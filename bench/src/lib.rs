@@ -124,6 +124,10 @@ pub mod c {
         bench_sc_irradiance_f32(c: *mut c_void, lmax: usize, w: *const f32, sets: *const f32, count: usize, y: *mut f32, out: *mut f32, start: usize, calls: usize);
         bench_sc_irradiance_f64(c: *mut c_void, lmax: usize, w: *const f64, sets: *const f64, count: usize, y: *mut f64, out: *mut f64, start: usize, calls: usize);
     }
+    #[cfg(have_directxmath)]
+    loops! {
+        bench_dxm_eval_f32(lmax: u32, sets: *const f32, count: usize, out: *mut f32, start: usize, calls: usize) -> i32;
+    }
     unsafe extern "C" {
         /// The table the `bench_native_*` loops call through.
         pub static mut bench_native: super::NativeApi;
@@ -325,6 +329,64 @@ sc_loops!(
     bench_sc_sample_f64,
     bench_sc_irradiance_f64
 );
+
+// ------------------------------------------------------------------------------------------
+// DirectXMath (c/dxm.cpp, built when bench/build.rs finds a DirectXMath source tree)
+// ------------------------------------------------------------------------------------------
+
+/// The band limits `XMSHEvalDirection` evaluates (orders 2..6).
+pub const DXM_LMAX: std::ops::RangeInclusive<usize> = 1..=5;
+
+/// Whether the bench was built with DirectXMath's `XMSHEvalDirection`.
+pub fn have_directxmath() -> bool {
+    cfg!(have_directxmath)
+}
+
+/// The DirectXMath source tree the bench was built with, if any.
+pub fn directxmath_dir() -> Option<&'static str> {
+    option_env!("DIRECTXMATH_DIR_USED")
+}
+
+/// `XMSHEvalDirection(out + i (lmax+1)^2, lmax + 1, XMLoadFloat3(direction i))` for each of
+/// the `count` directions of set `(start + k) % SETS`, `calls` times (c/dxm.cpp). Returns 0,
+/// or 1 if a call returned NULL; without DirectXMath, 1 and nothing is written.
+///
+/// # Safety
+/// As the C loops: `sets` holds SETS * 3 * count values, `out` count * ncoef(lmax).
+pub unsafe fn dxm_eval_f32(
+    lmax: usize,
+    sets: *const f32,
+    count: usize,
+    out: *mut f32,
+    start: usize,
+    calls: usize,
+) -> i32 {
+    #[cfg(have_directxmath)]
+    unsafe {
+        c::bench_dxm_eval_f32(lmax as u32, sets, count, out, start, calls)
+    }
+    #[cfg(not(have_directxmath))]
+    {
+        let _ = (lmax, sets, count, out, start, calls);
+        1
+    }
+}
+
+/// DirectXMath's basis, converted to spharm's convention (for the agreement check only):
+/// the same ACN order (index l^2 + l + m), but with the Condon-Shortley phase, so the
+/// values of odd m (either sign) are negated. `a` is rows of (lmax+1)^2 values.
+pub fn dxm_to_spharm(lmax: usize, a: &mut [f64]) {
+    let n = ncoef(lmax);
+    for row in a.chunks_exact_mut(n) {
+        for (k, v) in row.iter_mut().enumerate() {
+            let l = k.isqrt();
+            let m = k as i64 - (l * l + l) as i64;
+            if m.rem_euclid(2) == 1 {
+                *v = -*v;
+            }
+        }
+    }
+}
 
 // ------------------------------------------------------------------------------------------
 // Clock, pinning

@@ -1,6 +1,7 @@
 //! spharm benchmark harness: spharm through its C ABI (`include/spharm.h`, the default
 //! x86-64 `libspharm.a` with its run-time AVX2 dispatch) against sphericart 2.0.4's C API,
-//! sphrs 0.2.2 and plain C loops, in one process (see bench/README.md for the method).
+//! DirectXMath's `XMSHEvalDirection` (when its source tree is found), sphrs 0.2.2 and plain
+//! C loops, in one process (see bench/README.md for the method).
 //!
 //! The rows are the `ROWS` table: a label, a group and a function that makes the row's
 //! implementations at one band limit. Every spharm C and peer column is a loop in
@@ -16,13 +17,17 @@ use std::fmt::Write as _;
 use std::hint::black_box;
 use std::rc::Rc;
 
-use spharm_bench::{Job, SETS, Sampling, Sc, ScLoops, Stat, c, lambert, ncoef, ok};
+use spharm_bench::{
+    DXM_LMAX, Job, SETS, Sampling, Sc, ScLoops, Stat, c, dxm_to_spharm, lambert, ncoef, ok,
+};
 use sphrs_shim::{Sphrs32, Sphrs64};
 
 /// Directions per call.
 const N: usize = 1024;
 /// The band limits of the rows.
 const LMAXES: &[usize] = &[1, 2, 4, 8, 16, 32];
+/// spharm_eval_batch_f32 adds lmax 3 and 5, for DirectXMath (which stops at lmax 5).
+const LMAXES_BATCH_F32: &[usize] = &[1, 2, 3, 4, 5, 8, 16, 32];
 const L2: &[usize] = &[2];
 const LMAX_TOP: usize = 32;
 
@@ -347,8 +352,8 @@ const ROWS: &[RowSpec] = &[
     RowSpec {
         name: "spharm_eval_batch_f32",
         group: Group::Batch,
-        lmaxes: LMAXES,
-        what: "normalizing batch of 1024 vs sphericart compute_array_f",
+        lmaxes: LMAXES_BATCH_F32,
+        what: "normalizing batch of 1024 vs sphericart compute_array_f, DirectXMath XMSHEvalDirection per direction (lmax <= 5)",
         measure: Measure::Basis,
         make: eval_batch_row::<f32>,
         reference: ref_basis,
@@ -560,6 +565,9 @@ fn eval_batch_row<T: P>(ctx: &Ctx, lmax: usize) -> Vec<Imp<'_>> {
             });
         }));
     }
+    if T::NAME == "f32" && DXM_LMAX.contains(&lmax) && spharm_bench::have_directxmath() {
+        v.push(dxm_imp(ctx, lmax));
+    }
     let mut buf = vec![T::default(); len];
     v.push(Imp {
         col: "store floor",
@@ -567,6 +575,31 @@ fn eval_batch_row<T: P>(ctx: &Ctx, lmax: usize) -> Vec<Imp<'_>> {
         out: None,
     });
     v
+}
+
+/// DirectXMath's `XMSHEvalDirection`, one call per direction (c/dxm.cpp). Its basis has
+/// the Condon-Shortley phase: the values compared with the reference are converted to
+/// spharm's convention (odd m negated) after the timed calls, never inside them.
+fn dxm_imp(ctx: &Ctx, lmax: usize) -> Imp<'_> {
+    let d = &ctx.d;
+    let mut i = imp(DXM, N * ncoef(lmax), move |o: &mut [f32], st, k| {
+        let r = unsafe {
+            spharm_bench::dxm_eval_f32(lmax, d.dirs32.as_ptr(), N, o.as_mut_ptr(), st, k)
+        };
+        assert_eq!(
+            r,
+            0,
+            "XMSHEvalDirection returned NULL at order {}",
+            lmax + 1
+        );
+    });
+    let view = i.out.take().unwrap();
+    i.out = Some(Box::new(move || {
+        let mut a = view();
+        dxm_to_spharm(lmax, &mut a);
+        a
+    }));
+    i
 }
 
 /// spharm_eval_*: one call per direction, each direction into its own row.
@@ -916,6 +949,7 @@ const fn every(t: f64) -> [(usize, f64); 6] {
 }
 const SC: &str = "sphericart";
 const SP: &str = "spharm C";
+const DXM: &str = "DirectXMath";
 
 const GOALS: &[Goal] = &[
     Goal {
@@ -924,6 +958,13 @@ const GOALS: &[Goal] = &[
         b: ("spharm_eval_batch_f32", SP),
         at_least: true,
         targets: &[(1, 4.0), (2, 5.0), (4, 5.0), (8, 5.0), (16, 3.0), (32, 3.0)],
+    },
+    Goal {
+        what: "spharm_eval_batch_f32: DirectXMath XMSHEvalDirection / spharm",
+        a: ("spharm_eval_batch_f32", DXM),
+        b: ("spharm_eval_batch_f32", SP),
+        at_least: true,
+        targets: &[(1, 2.0), (2, 2.0), (3, 2.0), (4, 2.0), (5, 2.0)],
     },
     Goal {
         what: "spharm_eval_batch_f64: sphericart compute_array / spharm",
@@ -1148,14 +1189,21 @@ fn write_csv(path: &str, rows: &[RowResult]) -> std::io::Result<()> {
 fn print_goals(s: &mut String, rows: &[RowResult]) -> (usize, usize) {
     let (mut met, mut total) = (0, 0);
     let w0 = GOALS.iter().map(|g| g.what.len()).max().unwrap();
+    // Every band limit some goal has a target at.
+    let mut lmaxes: Vec<usize> = GOALS
+        .iter()
+        .flat_map(|g| g.targets.iter().map(|t| t.0))
+        .collect();
+    lmaxes.sort();
+    lmaxes.dedup();
     let mut head = format!("{:<w0$}", "goal (ratio: measured vs target)");
-    for l in LMAXES {
+    for l in &lmaxes {
         let _ = write!(head, "  {:>15}", format!("lmax {l}"));
     }
     let _ = writeln!(s, "{head}\n{}", "-".repeat(head.len()));
     for g in GOALS {
         let mut line = format!("{:<w0$}", g.what);
-        for &l in LMAXES {
+        for &l in &lmaxes {
             let cell = match g.targets.iter().find(|t| t.0 == l) {
                 None => String::new(),
                 Some(&(_, t)) => {
@@ -1392,6 +1440,13 @@ fn main() {
                 ", OpenMP threads {:?}",
                 threads.iter().max().copied().unwrap_or(0)
             )
+        }
+    );
+    println!(
+        "  peer: DirectXMath XMSHEvalDirection (float, lmax 1..5), one call per direction from c/dxm.cpp (c++ -O2){}",
+        match spharm_bench::directxmath_dir() {
+            Some(dir) => format!(", source tree {dir}"),
+            None => ": NOT AVAILABLE (set DIRECTXMATH_DIR or put its tree in target/peers/DirectXMath, see bench/fetch-peers.sh)".into(),
         }
     );
     if threads.iter().any(|&t| t != 1) {
