@@ -9,7 +9,9 @@
 //! (`compute_array[_f]`) plus a C dot product with the Lambert-weighted coefficients, and,
 //! at l <= 2, three.js's `SphericalHarmonics3.getIrradianceAt` (its values from three.js
 //! itself, run by node when `--three DIR` names its npm package; its time is that of the
-//! same formula as a C loop, c/loops.c `bench_rh_f32`: JavaScript timings are not comparable).
+//! same formula as a C loop, c/loops.c `bench_rh_f32`: JavaScript timings are not comparable),
+//! and, in f32 at l <= 4 when the bench was built with it, DirectXMath's `XMSHEvalDirection`
+//! per normal (c/dxm.cpp) plus the same C dot product.
 //!
 //! Errors are taken at 512 test normals (a Fibonacci sphere) and are relative to the
 //! scene's mean irradiance `(1/4) integral L(w) dw` (the mean of E over the sphere):
@@ -17,7 +19,7 @@
 //! mean (negative where the truncated series rings below zero).
 use spharm::Real;
 use spharm::irradiance::{ErrorMeasure, Tolerance};
-use spharm_bench::{Job, SETS, Sampling, Sc, ScLoops, c, lambert, ok};
+use spharm_bench::{DXM_LMAX, Job, SETS, Sampling, Sc, ScLoops, c, lambert, ok};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 use std::hint::black_box;
@@ -27,6 +29,8 @@ use std::time::Instant;
 const LMAXES: [usize; 8] = [1, 2, 3, 4, 6, 8, 12, 16];
 const LMAX_TOP: usize = 16;
 const NORMALS: usize = 512;
+/// The variant of DirectXMath's rows (XMSHEvalDirection plus the C dot product).
+const DXM_VARIANT: &str = "DirectXMath+dot";
 /// The tolerance of the band selection rows: 1% of the scene's mean irradiance, RMS.
 const PICK_TOLERANCE: f64 = 0.01;
 
@@ -353,6 +357,35 @@ fn errors(scene: &Scene, got: &[f64]) -> (f64, f64, f64, f64) {
     (sum / n / m, max / m, (sq / n).sqrt() / m, min / m)
 }
 
+/// DirectXMath's irradiance as its user computes it: `XMSHEvalDirection` of each of the
+/// `count` normals into the table `y` (c/dxm.cpp), then the C dot product of each row with
+/// `w` (c/loops.c `bench_dot_f32`).
+///
+/// # Safety
+/// `normals` holds at least 3 `count` values, `y` count (lmax+1)^2, `out` count, `w`
+/// (lmax+1)^2.
+unsafe fn dxm_irradiance(
+    lmax: usize,
+    w: &[f32],
+    normals: &[f32],
+    count: usize,
+    y: &mut [f32],
+    out: &mut [f32],
+) {
+    let r =
+        unsafe { spharm_bench::dxm_eval_f32(lmax, normals.as_ptr(), count, y.as_mut_ptr(), 0, 1) };
+    assert_eq!(r, 0, "XMSHEvalDirection at lmax {lmax}");
+    unsafe {
+        c::bench_dot_f32(
+            (lmax + 1) * (lmax + 1),
+            w.as_ptr(),
+            y.as_ptr(),
+            count,
+            out.as_mut_ptr(),
+        )
+    };
+}
+
 fn eval_rows<T: Prec>(
     scene: &Scene,
     normals: &[V3],
@@ -474,6 +507,32 @@ fn eval_rows<T: Prec>(
         })
         .collect();
     let mut peer_outs: Vec<Vec<T>> = peers.iter().map(|_| vec![T::ZERO; count]).collect();
+    // DirectXMath (f32, its band limits): XMSHEvalDirection of each normal into a table,
+    // then the C dot product with the Lambert-weighted coefficients, converted once (not
+    // timed) to DirectXMath's basis, which has the Condon-Shortley phase: odd m negated.
+    let dxm: Vec<(usize, Vec<f32>)> = if T::NAME == "f32" && spharm_bench::have_directxmath() {
+        LMAXES
+            .iter()
+            .filter(|l| DXM_LMAX.contains(l))
+            .map(|&l| {
+                let mut w: Vec<f64> = plain_of(l)
+                    .iter()
+                    .enumerate()
+                    .map(|(k, v)| lambert(k.isqrt()) * v.to_f64())
+                    .collect();
+                // Negating odd m is its own inverse: spharm's basis to DirectXMath's too.
+                spharm_bench::dxm_to_spharm(l, &mut w);
+                (l, w.iter().map(|&v| v as f32).collect())
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let mut dxm_outs: Vec<Vec<f32>> = dxm.iter().map(|_| vec![0.0; count]).collect();
+    let mut dxm_y: Vec<Vec<f32>> = dxm
+        .iter()
+        .map(|p| vec![0.0; count * (p.0 + 1) * (p.0 + 1)])
+        .collect();
     let mut peer_y: Vec<Vec<T>> = peers
         .iter()
         .map(|p| vec![T::ZERO; count * (p.0 + 1) * (p.0 + 1)])
@@ -518,6 +577,12 @@ fn eval_rows<T: Prec>(
                     0,
                     calls,
                 )
+            }));
+        }
+        for (((l, w), y), out) in dxm.iter().zip(dxm_y.iter_mut()).zip(dxm_outs.iter_mut()) {
+            let nt32 = &nt32;
+            jobs.push(job(move || unsafe {
+                dxm_irradiance(*l, w, nt32, count, y, out);
             }));
         }
         if T::NAME == "f32" {
@@ -565,13 +630,24 @@ fn eval_rows<T: Prec>(
         let got: Vec<f64> = out.iter().map(|v| v.to_f64()).collect();
         push("sphericart+dot", T::NAME, *l, build_of(*l), *t, &got);
     }
+    let n_peers = n_sets + peers.len();
+    for ((((l, w), y), out), t) in dxm
+        .iter()
+        .zip(&mut dxm_y)
+        .zip(&mut dxm_outs)
+        .zip(&eval_s[n_peers..])
+    {
+        unsafe { dxm_irradiance(*l, w, &nt32, count, y, out) };
+        let got: Vec<f64> = out.iter().map(|&v| v as f64).collect();
+        push("DirectXMath+dot", T::NAME, *l, build_of(*l), *t, &got);
+    }
     if T::NAME == "f32" {
         // The values come later, from three.js (`three_js`); NaN until then.
         let t = *eval_s.last().unwrap();
         push("three.js", "js", 2, build_of(2), t, &vec![f64::NAN; count]);
     }
     // Sort this scene's rows: by variant, then lmax.
-    let start = rows.len() - n_sets - peers.len() - (T::NAME == "f32") as usize;
+    let start = rows.len() - n_peers - dxm.len() - (T::NAME == "f32") as usize;
     rows[start..].sort_by_key(|r| {
         (
             variants.iter().position(|&v| v == r.variant).unwrap_or(3),
@@ -967,10 +1043,9 @@ fn median_ns(rows: &[Row], variant: &str, prec: &str, lmax: usize) -> Option<f64
 
 /// The peers against spharm: time per normal, and how far their errors are from spharm's.
 fn write_peers_md(s: &mut String, rows: &[Row], scenes: &[Scene]) {
-    if !rows
-        .iter()
-        .any(|r| r.variant == "sphericart+dot" || r.variant == "three.js")
-    {
+    if !rows.iter().any(|r| {
+        r.variant == "sphericart+dot" || r.variant == "three.js" || r.variant == DXM_VARIANT
+    }) {
         return;
     }
     writeln!(
@@ -979,7 +1054,9 @@ fn write_peers_md(s: &mut String, rows: &[Row], scenes: &[Scene]) {
          `spharm_irradiance_batch_*` (C ABI), of sphericart 2.0.4's `compute_array[_f]` plus a C \
          dot product with the Lambert-weighted coefficients (`sc+dot`), their ratio, and at \
          l <= 2 the Ramamoorthi-Hanrahan form of three.js's `getIrradianceAt` as a C loop \
-         (`R&H C`; three.js's own values give its error, its JavaScript time is not comparable):\n"
+         (`R&H C`; three.js's own values give its error, its JavaScript time is not comparable), \
+         and in f32 at l <= 4 DirectXMath's `XMSHEvalDirection` per normal plus the same C dot \
+         product (`dxm+dot`):\n"
     )
     .unwrap();
     let mut head = String::from("| |");
@@ -1005,6 +1082,20 @@ fn write_peers_md(s: &mut String, rows: &[Row], scenes: &[Scene]) {
             }
         }
         writeln!(s, "{a}\n{b}\n{r}").unwrap();
+        if prec == "f32" && rows.iter().any(|r| r.variant == DXM_VARIANT) {
+            let mut a = String::from("| dxm+dot f32 |");
+            let mut r = String::from("| dxm+dot / spharm f32 |");
+            for l in LMAXES {
+                let sp = median_ns(rows, "plain", prec, l);
+                let pe = median_ns(rows, DXM_VARIANT, prec, l);
+                a += &pe.map(|v| format!(" {v:.1} |")).unwrap_or(" - |".into());
+                match (sp, pe) {
+                    (Some(x), Some(y)) => write!(r, " {:.2}x |", y / x).unwrap(),
+                    _ => r.push_str(" - |"),
+                }
+            }
+            writeln!(s, "{a}\n{r}").unwrap();
+        }
     }
     if let Some(t) = median_ns(rows, "three.js", "js", 2) {
         let mut line = String::from("| R&H C (three.js formula) f32 |");
@@ -1020,6 +1111,7 @@ fn write_peers_md(s: &mut String, rows: &[Row], scenes: &[Scene]) {
     // Errors: the largest difference of RMS error from spharm's at the same lmax, any scene.
     let mut worst_sc = 0.0f64;
     let mut worst_js = 0.0f64;
+    let mut worst_dxm: Option<f64> = None;
     for sc in scenes {
         for l in LMAXES {
             if let (Some(a), Some(b)) = (
@@ -1027,6 +1119,13 @@ fn write_peers_md(s: &mut String, rows: &[Row], scenes: &[Scene]) {
                 find(rows, &sc.name, "f32", "sphericart+dot", l),
             ) {
                 worst_sc = worst_sc.max((a.rms_rel - b.rms_rel).abs());
+            }
+            if let (Some(a), Some(b)) = (
+                find(rows, &sc.name, "f32", "plain", l),
+                find(rows, &sc.name, "f32", DXM_VARIANT, l),
+            ) {
+                let d = (a.rms_rel - b.rms_rel).abs();
+                worst_dxm = Some(worst_dxm.map_or(d, |w: f64| w.max(d)));
             }
         }
         if let (Some(a), Some(b)) = (
@@ -1049,7 +1148,9 @@ fn write_peers_md(s: &mut String, rows: &[Row], scenes: &[Scene]) {
             )
         } else {
             String::new()
-        }
+        } + &worst_dxm
+            .map(|w| format!("; that of DirectXMath + dot by at most {w:.1e} (f32)"))
+            .unwrap_or_default()
     )
     .unwrap();
 }
@@ -1068,6 +1169,7 @@ fn plot(path: &Path, rows: &[Row], scenes: &[Scene]) -> Result<(), Box<dyn std::
             pts(&s.name, "plain", "f32"),
             pts(&s.name, "sphericart+dot", "f32"),
             pts(&s.name, "three.js", "js"),
+            pts(&s.name, DXM_VARIANT, "f32"),
         ]
     };
     let all: Vec<(f64, f64)> = scenes.iter().flat_map(|s| curves(s).concat()).collect();
@@ -1101,7 +1203,7 @@ fn plot(path: &Path, rows: &[Row], scenes: &[Scene]) -> Result<(), Box<dyn std::
         .draw()?;
     for (i, sc) in scenes.iter().enumerate() {
         let color = Palette99::pick(i).to_rgba();
-        let [sp, pe, js] = curves(sc);
+        let [sp, pe, js, dx] = curves(sc);
         chart.draw_series(LineSeries::new(sp.clone(), color.stroke_width(2)))?;
         chart.draw_series(
             sp.iter()
@@ -1121,6 +1223,15 @@ fn plot(path: &Path, rows: &[Row], scenes: &[Scene]) -> Result<(), Box<dyn std::
             js.iter()
                 .map(|&(x, y)| Cross::new((x, y), 5, color.stroke_width(2))),
         )?;
+        chart.draw_series(DashedLineSeries::new(
+            dx.clone(),
+            2,
+            3,
+            color.stroke_width(1),
+        ))?;
+        chart.draw_series(dx.iter().map(|&(x, y)| {
+            EmptyElement::at((x, y)) + Rectangle::new([(-3, -3), (3, 3)], color.stroke_width(1))
+        }))?;
     }
     let text = ("sans-serif", 14).into_font();
     let mut y = 50;
@@ -1135,7 +1246,7 @@ fn plot(path: &Path, rows: &[Row], scenes: &[Scene]) -> Result<(), Box<dyn std::
     }
     y += 15;
     let grey = BLACK.mix(0.7);
-    let kinds: [(&str, &str); 3] = [
+    let mut kinds: Vec<(&str, &str)> = vec![
         ("solid, dots: spharm", "spharm_irradiance_batch_f32 (C ABI)"),
         (
             "dashed, triangles: sphericart 2.0.4",
@@ -1146,6 +1257,12 @@ fn plot(path: &Path, rows: &[Row], scenes: &[Scene]) -> Result<(), Box<dyn std::
             "its values; time: the same formula in C",
         ),
     ];
+    if rows.iter().any(|r| r.variant == DXM_VARIANT) {
+        kinds.push((
+            "dotted, squares: DirectXMath, l <= 4",
+            "XMSHEvalDirection per normal + C dot",
+        ));
+    }
     for (k, (a, b)) in kinds.iter().enumerate() {
         match k {
             0 => {
@@ -1166,7 +1283,21 @@ fn plot(path: &Path, rows: &[Row], scenes: &[Scene]) -> Result<(), Box<dyn std::
                 ))?;
                 right.draw(&TriangleMarker::new((25, y), 4, grey))?;
             }
-            _ => right.draw(&Cross::new((25, y), 5, grey.stroke_width(2)))?,
+            2 => right.draw(&Cross::new((25, y), 5, grey.stroke_width(2)))?,
+            _ => {
+                right.draw(&PathElement::new(
+                    vec![(10, y), (14, y)],
+                    grey.stroke_width(1),
+                ))?;
+                right.draw(&PathElement::new(
+                    vec![(36, y), (40, y)],
+                    grey.stroke_width(1),
+                ))?;
+                right.draw(&Rectangle::new(
+                    [(22, y - 3), (28, y + 3)],
+                    grey.stroke_width(1),
+                ))?;
+            }
         }
         right.draw(&Text::new(a.to_string(), (50, y - 7), text.clone()))?;
         right.draw(&Text::new(b.to_string(), (50, y + 9), text.clone()))?;
