@@ -44,18 +44,54 @@ pub(crate) fn absorbed<T: Real>(bound: f64) -> bool {
     bound <= max::<T>() * T::EPSILON.to_f64() * 0.125
 }
 
-/// `sqrt((2 lmax + 1)/(4 pi))`: no real basis function of a band `l <= lmax` exceeds it in
-/// magnitude anywhere on the sphere (the addition theorem gives
-/// `sum_m Y_{l,m}^2 = (2l+1)/(4 pi)`).
+/// `sqrt((2 lmax + 1)/(4 pi))` (at most a few ulp above): no real basis function of a band
+/// `l <= lmax` exceeds it in magnitude anywhere on the sphere (the addition theorem gives
+/// `sum_m Y_{l,m}^2 = (2l+1)/(4 pi)`). Read from a table computed at build time up to
+/// [`BOUND_TABLE_LMAX`]: on microcontrollers f64 is software, and libm's square root alone
+/// costs more than the l <= 2 call it guards.
 #[inline]
 pub(crate) fn basis_bound(lmax: usize) -> f64 {
-    libm::sqrt((2.0 * lmax as f64 + 1.0) * INV_FOUR_PI)
+    match BASIS_BOUNDS.get(lmax) {
+        Some(&b) => b,
+        None => libm::sqrt((2.0 * lmax as f64 + 1.0) * INV_FOUR_PI),
+    }
 }
 
-/// The largest magnitude in `v`, in f64 (0 for an empty slice; NaN-free input assumed).
+/// Band limit of the [`basis_bound`] table.
+const BOUND_TABLE_LMAX: usize = 64;
+
+/// [`basis_bound`] for `lmax <= BOUND_TABLE_LMAX`.
+const BASIS_BOUNDS: [f64; BOUND_TABLE_LMAX + 1] = {
+    let mut t = [0.0; BOUND_TABLE_LMAX + 1];
+    let mut l = 0;
+    while l <= BOUND_TABLE_LMAX {
+        t[l] = sqrt_above((2.0 * l as f64 + 1.0) * INV_FOUR_PI);
+        l += 1;
+    }
+    t
+};
+
+/// A value at or above `sqrt(v)` and within 8 ulp of it, for `v` in `[2^-4, 2^4]`, at
+/// build time: Newton's iteration for the square root from 4 (above the root), which
+/// converges from above, then a margin of 4 ulp for its last roundings.
+const fn sqrt_above(v: f64) -> f64 {
+    let mut x = 4.0;
+    let mut i = 0;
+    while i < 16 {
+        x = 0.5 * (x + v / x);
+        i += 1;
+    }
+    x * (1.0 + 4.0 * f64::EPSILON)
+}
+
+/// The largest magnitude in `v`, in f64 (0 for an empty slice; NaN entries are skipped, as
+/// `f64::max` skips them): compared in `T` and converted once (f64 is software on
+/// microcontrollers).
 #[inline]
 pub(crate) fn max_abs<T: Real>(v: &[T]) -> f64 {
-    v.iter().fold(0.0f64, |m, x| m.max(x.to_f64().abs()))
+    v.iter()
+        .fold(T::ZERO, |m, &x| if x.abs() > m { x.abs() } else { m })
+        .to_f64()
 }
 
 /// [`Error::Overflow`] unless every value is finite.
@@ -112,6 +148,30 @@ mod tests {
         assert!(absorbed::<f32>(b32 as f64));
         assert_eq!(f32::MAX + b32 * (1.0 + f32::EPSILON), f32::MAX);
         assert_eq!(-f32::MAX - b32, -f32::MAX);
+    }
+
+    // The table is an upper bound of the square root within 8 ulp, and the run-time form
+    // continues it.
+    #[test]
+    fn basis_bound_table_is_the_square_root_rounded_up() {
+        for l in 0..=BOUND_TABLE_LMAX + 1 {
+            let want = libm::sqrt((2.0 * l as f64 + 1.0) * INV_FOUR_PI);
+            let got = basis_bound(l);
+            assert!(
+                got >= want && got <= want * (1.0 + 8.0 * f64::EPSILON),
+                "l {l}: {got} {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn max_abs_is_the_largest_magnitude() {
+        assert_eq!(max_abs::<f32>(&[]), 0.0);
+        assert_eq!(max_abs(&[1.5f32, -3.25, 2.0]), 3.25);
+        assert_eq!(max_abs(&[-f64::MAX, 1.0]), f64::MAX);
+        assert_eq!(max_abs(&[-0.0f64, 5e-324]), 5e-324);
+        assert_eq!(max_abs(&[f32::NAN, -2.0, f32::NAN]), 2.0);
+        assert_eq!(max_abs(&[1.0, f64::NEG_INFINITY]), f64::INFINITY);
     }
 
     // The basis bound holds at sample directions, for every band up to 40.
