@@ -36,19 +36,22 @@ unsafe fn eval_impl<T: Real>(lmax: u32, dir: *const T, out: *mut T, out_len: usi
         return Ok(());
     }
     // SAFETY: as above.
-    unsafe { eval_recurrence(lmax, [x, y, z], out, n) }
+    unsafe { eval_recurrence(lmax, x, y, z, out, n) }
 }
 
 /// [`eval_impl`] past its closed-form path (`lmax > 2`, or a direction of extreme or invalid
 /// length), kept out of line so that the closed-form path stays a small function with
 /// `dir` in registers: inlined, the recurrence's frame made it spill `dir` and reload it at
 /// another width than it was stored, which stalls store forwarding (30 ns a call in f64).
+/// The components are separate arguments for the same reason: an array of three is passed
+/// in memory, stored as three scalars and loaded back in a wider piece (16 ns a call in
+/// f32 at lmax 4).
 ///
 /// # Safety
 /// `out` holds at least `n` writable elements.
 #[inline(never)]
-unsafe fn eval_recurrence<T: Real>(lmax: u32, dir: [T; 3], out: Out<T>, n: usize) -> Status {
-    let unit = to_status(spharm::basis::normalize(dir))?;
+unsafe fn eval_recurrence<T: Real>(lmax: u32, x: T, y: T, z: T, out: Out<T>, n: usize) -> Status {
+    let unit = to_status(spharm::basis::normalize([x, y, z]))?;
     // `eval`'s one-direction path, writing each slot once (no zeroing pass).
     let out = unsafe { out.uninit(n)? };
     spharm::internal::unit_into(lmax as usize, unit, out);
