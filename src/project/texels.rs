@@ -22,9 +22,14 @@ pub(super) const LANES: usize = 4;
 
 /// Whether [`basis_lanes`] reproduces [`basis_orders`] at the unit direction `d` for bands
 /// `0..=lmax`: away from the poles (where the column takes its polar form) and with sectoral
-/// values that never leave the range where the recurrence renormalizes.
+/// values that never leave the range where the recurrence renormalizes. Never on targets
+/// without the lane kernels ([`TILED`](crate::kernels::tile::TILED) false: microcontrollers,
+/// where f64 is software and the lanes' unrolled code would only take flash).
 #[inline(always)]
 pub(super) fn lane_ready(lmax: usize, d: [f64; 3]) -> bool {
+    if !crate::kernels::tile::TILED {
+        return false;
+    }
     let rho2 = d[0] * d[0] + d[1] * d[1];
     // |Y_m^m| >= 0.39 rho^m; renormalization starts below 2^-256 (2 lmax log2 rho >= -500).
     d[2].abs() <= f64::POLE_X && (lmax <= 89 || lmax as f64 * libm::log2(rho2) >= -500.0)
