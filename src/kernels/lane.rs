@@ -33,8 +33,8 @@ pub trait Lane<T: Real>:
     fn inv_sqrt(self) -> Self;
     /// `|v|` per lane.
     fn abs(self) -> Self;
-    /// True when `self < o` in some lane (false for NaN).
-    fn any_lt(self, o: Self) -> bool;
+    /// The lanes where `self < o` (false for NaN), as bits: bit `i` for lane `i`.
+    fn lt_mask(self, o: Self) -> u32;
     /// The components of directions `d[0..W]` as three lane vectors; lanes past `d.len()`
     /// hold `(0, 0, 1)`.
     fn deinterleave(d: &[[T; 3]]) -> [Self; 3];
@@ -97,8 +97,12 @@ impl<T: Real, const W: usize> Lane<T> for Simd<T, W> {
     }
 
     #[inline(always)]
-    fn any_lt(self, o: Self) -> bool {
-        self.0.iter().zip(&o.0).fold(false, |a, (x, y)| a | (x < y))
+    fn lt_mask(self, o: Self) -> u32 {
+        self.0
+            .iter()
+            .zip(&o.0)
+            .enumerate()
+            .fold(0, |m, (i, (x, y))| m | (u32::from(x < y) << i))
     }
 
     #[inline(always)]

@@ -667,26 +667,65 @@ fn run_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize
     }
 }
 
-/// The lanes of a chunk of directions normalized as `eval` normalizes, and whether some
-/// lane needs another route than the standard tile.
-struct Chunk<V> {
-    r2: V,
+/// The lanes of a chunk of directions normalized as `eval` normalizes, and which of them
+/// (bit `i` for lane `i`, lanes of the chunk only) need another route than the standard
+/// tile.
+struct Chunk<T, V> {
     unit: [V; 3],
-    other: bool,
+    /// Extreme length: `r2` outside `[SCALE_DOWN, SCALE_UP]`.
+    raw: u32,
+    /// Closer to a pole than the threshold.
+    near: u32,
+    /// `|z| > POLE_X`.
+    polar: u32,
+    _t: core::marker::PhantomData<T>,
+}
+
+impl<T: Real, V: Lane<T>> Chunk<T, V> {
+    /// Whether some lane needs another route.
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    fn other(&self) -> bool {
+        (self.raw | self.near | self.polar) != 0
+    }
+
+    /// The lanes that need another route, in lane order, with their routes; `polar`:
+    /// whether the polar-form tiles serve the band limit (else their directions take the
+    /// one-direction path). Masks, not a test per lane: most chunks hold one such lane.
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    fn routes(&self, polar: bool) -> Routes<T> {
+        let mut u = [[T::ZERO; MAX_W]; 3];
+        for (u, v) in u.iter_mut().zip(self.unit) {
+            v.store(u);
+        }
+        let raw = self.raw;
+        let unit = (self.near | if polar { 0 } else { self.polar }) & !raw;
+        Routes {
+            bits: raw | unit | self.polar,
+            raw,
+            unit,
+            u,
+        }
+    }
 }
 
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn normalize_chunk<T: Real, V: Lane<T>>(chunk: &[[T; 3]], thresh: T) -> Chunk<V> {
+fn normalize_chunk<T: Real, V: Lane<T>>(chunk: &[[T; 3]], thresh: T) -> Chunk<T, V> {
     let [x, y, z] = V::deinterleave(chunk);
     let r2 = x * x + y * y + z * z;
     let inv = r2.inv_sqrt();
     let unit = [x * inv, y * inv, z * inv];
     let rho2 = unit[0] * unit[0] + unit[1] * unit[1];
-    let other = r2.any_lt(V::splat(T::SCALE_DOWN))
-        | V::splat(T::SCALE_UP).any_lt(r2)
-        | rho2.any_lt(V::splat(thresh))
-        | V::splat(T::POLE_X).any_lt(unit[2].abs());
-    Chunk { r2, unit, other }
+    // The padding lanes past the chunk count for nothing.
+    let lanes = 1u32
+        .checked_shl(chunk.len().min(MAX_W) as u32)
+        .map_or(u32::MAX, |b| b.wrapping_sub(1));
+    Chunk {
+        unit,
+        raw: (r2.lt_mask(V::splat(T::SCALE_DOWN)) | V::splat(T::SCALE_UP).lt_mask(r2)) & lanes,
+        near: rho2.lt_mask(V::splat(thresh)) & lanes,
+        polar: V::splat(T::POLE_X).lt_mask(unit[2].abs()) & lanes,
+        _t: core::marker::PhantomData,
+    }
 }
 
 /// How one lane of a chunk that needs another route goes: the one-direction path at the
@@ -696,37 +735,43 @@ enum Route<T> {
     Raw,
     Unit([T; 3]),
     Polar([T; 3]),
-    Standard,
 }
 
-/// The routes of the lanes of a chunk, in order; `polar`: whether the polar-form tiles
-/// serve the band limit (else their directions take the one-direction path).
-#[cfg_attr(not(debug_assertions), inline(always))]
-fn routes<T: Real, V: Lane<T>>(c: &Chunk<V>, thresh: T, polar: bool) -> [Route<T>; MAX_W] {
-    let (mut r2, mut ux, mut uy, mut uz) = (
-        [T::ONE; MAX_W],
-        [T::ZERO; MAX_W],
-        [T::ZERO; MAX_W],
-        [T::ONE; MAX_W],
-    );
-    c.r2.store(&mut r2);
-    c.unit[0].store(&mut ux);
-    c.unit[1].store(&mut uy);
-    c.unit[2].store(&mut uz);
-    let mut out = [const { Route::Standard }; MAX_W];
-    for (i, o) in out.iter_mut().enumerate() {
-        let (x, y, z) = (ux[i], uy[i], uz[i]);
-        *o = if !(r2[i] >= T::SCALE_DOWN && r2[i] <= T::SCALE_UP) {
+/// The lanes of a chunk that need another route ([`Chunk::routes`]): `(lane, route)`.
+struct Routes<T> {
+    bits: u32,
+    raw: u32,
+    unit: u32,
+    /// The unit directions' components, lane by lane.
+    u: [[T; MAX_W]; 3],
+}
+
+impl<T: Real> Iterator for Routes<T> {
+    type Item = (usize, Route<T>);
+
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    fn next(&mut self) -> Option<(usize, Route<T>)> {
+        if self.bits == 0 {
+            return None;
+        }
+        let i = self.bits.trailing_zeros() as usize;
+        let bit = self.bits & self.bits.wrapping_neg();
+        self.bits &= !bit;
+        let [x, y, z] = &self.u;
+        let u = [
+            x.get(i).copied().unwrap_or(T::ZERO),
+            y.get(i).copied().unwrap_or(T::ZERO),
+            z.get(i).copied().unwrap_or(T::ONE),
+        ];
+        let route = if self.raw & bit != 0 {
             Route::Raw
-        } else if x * x + y * y < thresh || (z.abs() > T::POLE_X && !polar) {
-            Route::Unit([x, y, z])
-        } else if z.abs() > T::POLE_X {
-            Route::Polar([x, y, z])
+        } else if self.unit & bit != 0 {
+            Route::Unit(u)
         } else {
-            Route::Standard
+            Route::Polar(u)
         };
+        Some((i, route))
     }
-    out
 }
 
 /// The basis at `dirs[i] / |dirs[i]|` into row `i` of `out` (`(lmax+1)^2` values each), for
@@ -771,14 +816,14 @@ pub fn eval_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
             let mut sink = Rows { rows, n, count };
             tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Standard, &c.unit, tile, &mut sink);
         }
-        if !c.other {
+        if !c.other() {
             continue;
         }
-        for ((row, d), route) in rows
-            .into_iter()
-            .zip(chunk)
-            .zip(routes(&c, thresh, polar_tiles))
-        {
+        for (i, route) in c.routes(polar_tiles) {
+            let (Some(row), Some(d)) = (rows.get_mut(i), chunk.get(i)) else {
+                continue;
+            };
+            let row = core::mem::take(row);
             match route {
                 // Extreme length: the one-direction path, with its rescaling.
                 Route::Raw => fallback.row(lmax, *d, false, row),
@@ -788,7 +833,6 @@ pub fn eval_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
                         run_rows(&mut polar, lmax, tile);
                     }
                 }
-                Route::Standard => {}
             }
         }
     }
@@ -828,18 +872,21 @@ pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS:
         tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Standard, &c.unit, tile, &mut dot);
         let mut e = [T::ZERO; MAX_W];
         dot.sum().store(&mut e);
-        if !c.other {
-            for (d, &e) in dst.iter_mut().zip(&e) {
-                d.set(e);
-            }
+        for (d, &e) in dst.iter_mut().zip(&e) {
+            d.set(e);
+        }
+        if !c.other() {
             continue;
         }
-        for (((d, &e), n), route) in
-            dst.iter_mut()
-                .zip(&e)
-                .zip(chunk)
-                .zip(routes(&c, thresh, polar_tiles))
-        {
+        // The standard sums are written; the other lanes are written again.
+        let mut cells: [Option<&mut S>; MAX_W] = Default::default();
+        for (c, d) in cells.iter_mut().zip(dst.iter_mut()) {
+            *c = Some(d);
+        }
+        for (i, route) in c.routes(polar_tiles) {
+            let (Some(d), Some(n)) = (cells.get_mut(i).and_then(Option::take), chunk.get(i)) else {
+                continue;
+            };
             match route {
                 Route::Raw => d.set(one(*n, false)),
                 Route::Unit(u) => d.set(one(u, true)),
@@ -848,7 +895,6 @@ pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS:
                         run_dot(&mut polar, lmax, light, a, tile);
                     }
                 }
-                Route::Standard => d.set(e),
             }
         }
     }

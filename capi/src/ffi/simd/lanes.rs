@@ -122,9 +122,9 @@ impl Lane<f32> for F32x8 {
         F32x8(unsafe { _mm256_andnot_ps(_mm256_set1_ps(-0.0), self.0) })
     }
     #[inline(always)]
-    fn any_lt(self, o: Self) -> bool {
+    fn lt_mask(self, o: Self) -> u32 {
         // SAFETY: as above.
-        unsafe { _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(self.0, o.0)) != 0 }
+        unsafe { _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(self.0, o.0)) as u32 }
     }
     #[inline(always)]
     fn deinterleave(d: &[[f32; 3]]) -> [Self; 3] {
@@ -291,9 +291,9 @@ impl Lane<f64> for F64x4 {
         F64x4(unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0) })
     }
     #[inline(always)]
-    fn any_lt(self, o: Self) -> bool {
+    fn lt_mask(self, o: Self) -> u32 {
         // SAFETY: as above.
-        unsafe { _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(self.0, o.0)) != 0 }
+        unsafe { _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(self.0, o.0)) as u32 }
     }
     #[inline(always)]
     fn deinterleave(d: &[[f64; 3]]) -> [Self; 3] {
