@@ -135,9 +135,31 @@ fn recurrence_into<T: Real, S: Slot<T>>(lmax: usize, dir: [T; 3], out: &mut [S])
     });
 }
 
-/// [`unit_into`] for `3 <= lmax <= TILE_LMAX` through a one-lane tile.
+/// [`unit_into`] for `3 <= lmax <= TILE_LMAX` through a one-lane tile: one tile size and
+/// one unrolled kernel per band limit up to `SMALL_LMAX`, the full tile above.
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn one_lane<T: Real, S: Slot<T>>(lmax: usize, dir: [T; 3], out: &mut [S]) {
+    macro_rules! exact {
+        ($($l:literal)*) => {
+            match lmax {
+                $($l => one_lane_in::<T, S, { ($l + 1) * ($l + 1) }, { 2 * ($l + 1) }>(
+                    $l, dir, out,
+                ),)*
+                _ => one_lane_in::<T, S, { tile::TILE_CAP }, { tile::TILE_COLS }>(lmax, dir, out),
+            }
+        };
+    }
+    exact!(3 4 5 6 7 8 9 10);
+}
+
+/// [`one_lane`] in a tile of `CAP` values and `COLS` polar states. Called with a constant
+/// `lmax`, the pole threshold is a constant and each form has its own straight-line code.
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn one_lane_in<T: Real, S: Slot<T>, const CAP: usize, const COLS: usize>(
+    lmax: usize,
+    dir: [T; 3],
+    out: &mut [S],
+) {
     let [x, y, z] = dir;
     // The tiles' plain range is exact for unit directions away from the poles.
     let rho2 = x * x + y * y;
@@ -146,39 +168,27 @@ fn one_lane<T: Real, S: Slot<T>>(lmax: usize, dir: [T; 3], out: &mut [S]) {
         recurrence_into(lmax, dir, out);
         return;
     }
-    let form = if z.abs() > T::POLE_X {
-        Form::Polar
-    } else {
-        Form::Standard
-    };
-    if !Tile::<Simd<T, 1>>::serves_form(lmax, form) {
+    let polar = z.abs() > T::POLE_X;
+    let form = if polar { Form::Polar } else { Form::Standard };
+    if !Tile::<Simd<T, 1>, CAP, COLS>::serves_form(lmax, form) {
         // Polar directions above the polar tiles' band limit.
         recurrence_into(lmax, dir, out);
         return;
     }
     let lanes = [Simd([x]), Simd([y]), Simd([z])];
     let mut rows: [&mut [S]; 1] = [out];
-    macro_rules! exact {
-        ($($l:literal)*) => {
-            match lmax {
-                $($l => {
-                    let mut t = Tile::<Simd<T, 1>, { ($l + 1) * ($l + 1) }, { 2 * ($l + 1) }>::new(
-                        Simd([T::ZERO]),
-                    );
-                    let n = ($l + 1) * ($l + 1);
-                    let mut sink = tile::Rows { rows: &mut rows, n, count: 1 };
-                    tile::tile_rows($l, form, &lanes, &mut t, &mut sink);
-                })*
-                _ => {
-                    let mut t = Tile::<Simd<T, 1>>::new(Simd([T::ZERO]));
-                    let n = (lmax + 1) * (lmax + 1);
-                    let mut sink = tile::Rows { rows: &mut rows, n, count: 1 };
-                    tile::tile_rows(lmax, form, &lanes, &mut t, &mut sink);
-                }
-            }
-        };
+    let mut t = Tile::<Simd<T, 1>, CAP, COLS>::new(Simd([T::ZERO]));
+    let n = (lmax + 1) * (lmax + 1);
+    let mut sink = tile::Rows {
+        rows: &mut rows,
+        n,
+        count: 1,
+    };
+    if polar {
+        tile::tile_rows(lmax, Form::Polar, &lanes, &mut t, &mut sink);
+    } else {
+        tile::tile_rows(lmax, Form::Standard, &lanes, &mut t, &mut sink);
     }
-    exact!(3 4 5 6 7 8 9 10);
 }
 
 /// The one-direction fallback of the batch kernels: [`normalize`] (if asked) and the

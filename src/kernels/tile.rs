@@ -592,7 +592,10 @@ pub fn pole_threshold<T: Real>(lmax: usize) -> T {
     } else {
         900
     };
-    T::ONE.scalbn(-(2 * e) / (lmax as i32 + 2))
+    // A normal power of two (the exponent lies in -(2E)/5 ..= 0), built from its bits so
+    // that a constant `lmax` folds it to a constant.
+    let k = -(2 * e) / (lmax as i32 + 2);
+    T::exp2i(k).unwrap_or_else(|| T::ONE.scalbn(k))
 }
 
 /// Directions queued for a polar-form tile, with where each lane's result goes.
