@@ -21,6 +21,7 @@ use crate::basis::recurrence::real_basis_with;
 use crate::error::{Error, prefix, prefix_mut};
 use crate::index::checked_count;
 use crate::kernels::l2::{self, LAMBERT_L2, Slot};
+use crate::kernels::l2_lanes;
 use crate::kernels::lane::Simd;
 use crate::kernels::tile::{self, Dot, Form, SmallTile, TILE_LMAX, TILED, Tile};
 use crate::real::Real;
@@ -392,13 +393,13 @@ pub fn eval_batch_into<'a, T: Real>(
 /// `ordinary` is [`l2::all_ordinary`]`(normals)`, which the caller computes with its own
 /// lanes (and hands to the kernel too), so that the pass runs once.
 #[doc(hidden)]
-pub fn eval_batch_with<'a, T: Real>(
+pub fn eval_batch_with<'a, T: Real, S: Slot<T> + 'a>(
     lmax: usize,
     light: &[T],
     normals: &[[T; 3]],
     ordinary: bool,
-    out: impl FnOnce(usize) -> Result<&'a mut [T], Error>,
-    kernel: impl FnOnce(usize, &[T], &[[T; 3]], &mut [T]),
+    out: impl FnOnce(usize) -> Result<&'a mut [S], Error>,
+    kernel: impl FnOnce(usize, &[T], &[[T; 3]], &mut [S]),
 ) -> Result<(), Error> {
     let light = prefix(light, checked_count(lmax)?)?;
     check_finite(light)?;
@@ -420,10 +421,9 @@ pub fn eval_batch_with<'a, T: Real>(
     if big {
         // Written as checked, one normal at a time in eval's order of summation (another
         // order could round past the range where this one does not).
+        // (Each was Ok in the pass above; the zero only keeps every slot written.)
         for (o, &n) in out.iter_mut().zip(normals) {
-            if let Ok(e) = eval(lmax, light, n) {
-                *o = e;
-            }
+            o.set(eval(lmax, light, n).unwrap_or(T::ZERO));
         }
         return Ok(());
     }
@@ -453,9 +453,9 @@ pub fn batch_slots<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
     };
     if lmax <= 2 && ordinary {
         match lmax {
-            0 => batch_l2::<T, S, 1>(light, normals, out),
-            1 => batch_l2::<T, S, 4>(light, normals, out),
-            _ => batch_l2::<T, S, 9>(light, normals, out),
+            0 => batch_l2::<T, V, S, 1>(light, normals, out),
+            1 => batch_l2::<T, V, S, 4>(light, normals, out),
+            _ => batch_l2::<T, V, S, 9>(light, normals, out),
         }
         return;
     }
@@ -463,25 +463,30 @@ pub fn batch_slots<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
         batch_tiles::<T, V, S>(lmax, light, normals, out);
         return;
     }
+    // (Every normal is valid; the zero only keeps every slot written.)
     for (o, &n) in out.iter_mut().zip(normals) {
-        if let Ok(u) = normalize(n) {
-            o.set(one_normal(lmax, light, u));
-        }
+        o.set(normalize(n).map_or(T::ZERO, |u| one_normal(lmax, light, u)));
     }
 }
 
 /// [`eval_batch`] for the `N = (lmax+1)^2 <= 9` values of `lmax <= 2` (the contributing
 /// band limit) at normals whose squared norms are ordinary (`l2::all_ordinary`): the
 /// irradiance as the quadratic polynomial of Ramamoorthi and Hanrahan (2001, eq. 13) in the
-/// components of `n / |n|`, the Lambert factors and basis constants folded in once, with
-/// `1 / |n|` from the basis batch's `rsqrt` applied to its linear and quadratic parts.
+/// components of `n / |n|` ([`l2::first_poly`]), the Lambert factors and basis constants
+/// folded in once, with `1 / |n|` from the basis batch's `rsqrt` applied to its linear and
+/// quadratic parts, `V::W` normals per step in lanes `V` ([`l2_lanes::poly_normalized`]).
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn batch_l2<T: Real, S: Slot<T>, const N: usize>(light: &[T], normals: &[[T; 3]], out: &mut [S]) {
+fn batch_l2<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>, const N: usize>(
+    light: &[T],
+    normals: &[[T; 3]],
+    out: &mut [S],
+) {
     let mut planar = [T::ZERO; 27];
     for (p, &l) in planar.iter_mut().zip(light).take(N) {
         *p = l;
     }
-    l2::RgbPoly::new(&planar).first_normalized::<S, N>(normals, out);
+    let poly = l2::RgbPoly::new(&planar);
+    l2_lanes::poly_normalized::<T, V, S, N>(poly.first(), normals, out);
 }
 
 /// [`eval_batch`] through the lane kernels for `3 <= lmax <= TILE_LMAX` (`lmax` the
@@ -610,6 +615,73 @@ pub fn l2_rgb_batch<T: Real>(
 mod tests {
     use super::*;
     use core::f64::consts::PI;
+
+    // The l <= 2 batch is the one-normal polynomial at `rsqrt`'s `1/|n|`, bit for bit, for
+    // every lane width and band limit: in whole steps and in the padded last one, whatever the
+    // two lengths (20 normals into 12 slots, 12 into 20: the slots past the normals untouched).
+    // And it is R&H's polynomial at `n / |n|` (a division by libm's square root) to 1e-14.
+    #[test]
+    fn l2_batch_is_the_polynomial_at_each_normal() {
+        fn widths<const N: usize>() {
+            let mut light = [0.0f64; 27];
+            for (k, l) in light.iter_mut().enumerate().take(N) {
+                *l = 0.1 * (k as f64 + 1.0) * if k % 2 == 0 { 1.0 } else { -1.0 };
+            }
+            let poly = l2::RgbPoly::new(&light);
+            let normals: [[f64; 3]; 20] = core::array::from_fn(|i| {
+                let t = 0.3 * i as f64 + 0.1;
+                let r = 0.5 + 0.2 * i as f64;
+                [
+                    r * libm::cos(t),
+                    r * libm::sin(t),
+                    r * (0.5 - 0.04 * i as f64),
+                ]
+            });
+            let one = |n: [f64; 3]| {
+                let r2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+                poly.first_scaled::<N>(n, l2::rsqrt(r2))
+            };
+            let rh = |n: [f64; 3]| {
+                let r = libm::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+                poly.eval(n.map(|c| c / r))[0]
+            };
+            fn run<V: crate::kernels::lane::Lane<f64>, const N: usize>(
+                light: &[f64],
+                normals: &[[f64; 3]],
+                out: &mut [f64],
+            ) {
+                batch_l2::<f64, V, f64, N>(light, normals, out);
+            }
+            type Run = fn(&[f64], &[[f64; 3]], &mut [f64]);
+            let lanes: [Run; 3] = [
+                run::<Simd<f64, 8>, N>,
+                run::<Simd<f64, 4>, N>,
+                run::<Simd<f64, 1>, N>,
+            ];
+            for (w, batch) in lanes.iter().enumerate() {
+                for (count, slots) in [(20, 12), (12, 20), (20, 20), (3, 3)] {
+                    let mut buf = [f64::NAN; 20];
+                    batch(&light[..N], &normals[..count], &mut buf[..slots]);
+                    for (i, &o) in buf.iter().enumerate() {
+                        if i < count.min(slots) {
+                            let n = normals[i];
+                            assert_eq!(
+                                o.to_bits(),
+                                one(n).to_bits(),
+                                "{N} {w} {count} {slots} {i}"
+                            );
+                            assert!((o - rh(n)).abs() < 1e-14, "{N} {w} {count} {slots} {i}");
+                        } else {
+                            assert!(o.is_nan(), "{N} {w}: slot {i} written");
+                        }
+                    }
+                }
+            }
+        }
+        widths::<1>();
+        widths::<4>();
+        widths::<9>();
+    }
 
     // The list of A_hat_l in MATH.md (35).
     #[test]

@@ -20,6 +20,7 @@
 //! by a few ulp of each value (`tests/simd.rs` bounds it by 4 ulp of the band norm).
 
 use core::mem::MaybeUninit;
+use core::ops::{Add, Mul, Sub};
 
 use crate::real::Real;
 
@@ -187,23 +188,56 @@ impl<T: Real> Slot<T> for MaybeUninit<T> {
 #[must_use]
 #[inline(always)]
 pub fn rsqrt<T: Real>(r2: T) -> T {
-    let half_r2 = T::HALF * r2;
-    let three_halves = T::from_f64(1.5);
-    let step = |y: T| y * (three_halves - half_r2 * y * y);
-    // Written out rather than looped: at opt-level "s" the loop stays a loop, and its
-    // counter costs a fifth of the Cortex-M's l <= 2 basis.
     const { assert!(T::RSQRT_STEPS >= 1 && T::RSQRT_STEPS <= 4) };
-    let mut y = r2.rsqrt_seed();
-    if T::RSQRT_STEPS >= 2 {
-        y = step(y);
+    rsqrt_refine(
+        r2,
+        r2.rsqrt_seed(),
+        T::HALF,
+        T::from_f64(1.5),
+        T::RSQRT_STEPS,
+    )
+}
+
+/// The seed of [`rsqrt`] in `f32`: `from_bits(RSQRT_MAGIC_F32 - to_bits(r2) / 2)` (Lomont,
+/// "Fast inverse square root", 2003), for lane implementations that do the integer
+/// arithmetic themselves.
+pub const RSQRT_MAGIC_F32: u32 = crate::legendre::recurrence::RSQRT_MAGIC_F32;
+/// The seed of [`rsqrt`] in `f64`, as [`RSQRT_MAGIC_F32`].
+pub const RSQRT_MAGIC_F64: u64 = crate::legendre::recurrence::RSQRT_MAGIC_F64;
+
+/// The Newton steps of [`rsqrt`] from its seed `y` (`steps` is `T`'s count, 1 to 4: all but
+/// the last are `y (3/2 - r2/2 y^2)`, the last the correction), in any arithmetic: `T`, or
+/// lane vectors (`half` and `three_halves` splat), the same operations in the same order.
+#[must_use]
+#[inline(always)]
+pub fn rsqrt_refine<U>(r2: U, y: U, half: U, three_halves: U, steps: usize) -> U
+where
+    U: Copy + Add<Output = U> + Sub<Output = U> + Mul<Output = U>,
+{
+    let half_r2 = half * r2;
+    // Written out rather than looped (and a function, not a closure, so that it inlines
+    // into the caller's target features): at opt-level "s" the loop stays a loop, and its
+    // counter costs a fifth of the Cortex-M's l <= 2 basis.
+    let mut y = y;
+    if steps >= 2 {
+        y = newton_step(y, half_r2, three_halves);
     }
-    if T::RSQRT_STEPS >= 3 {
-        y = step(y);
+    if steps >= 3 {
+        y = newton_step(y, half_r2, three_halves);
     }
-    if T::RSQRT_STEPS >= 4 {
-        y = step(y);
+    if steps >= 4 {
+        y = newton_step(y, half_r2, three_halves);
     }
-    y + y * (T::HALF - half_r2 * y * y)
+    y + y * (half - half_r2 * y * y)
+}
+
+/// `y (3/2 - r2/2 y^2)`.
+#[inline(always)]
+fn newton_step<U>(y: U, half_r2: U, three_halves: U) -> U
+where
+    U: Copy + Sub<Output = U> + Mul<Output = U>,
+{
+    y * (three_halves - half_r2 * y * y)
 }
 
 /// True when every direction is one the fast normalizing path takes as is: its squared
@@ -384,6 +418,33 @@ fn split9<S>(out: &mut [S], n: usize) -> Option<[&mut [S]; 9]> {
     Some([p0, p1, p2, p3, p4, p5, p6, p7, p8])
 }
 
+/// One channel of [`RgbPoly`] at `d inv`, where `inv = 1 / |d|`, in any arithmetic (`T`, or
+/// lane vectors holding one normal per lane: the same operations in the same order, so the
+/// same bits): the linear terms scaled by `inv` and the quadratic ones by `inv^2`, so the
+/// normal is never formed. Only the terms of the first `N` coefficients (1, 4 or 9: `lmax`
+/// 0, 1 or 2) are formed; the others must be zero.
+#[must_use]
+#[inline(always)]
+pub fn first_poly<U, const N: usize>(c: &[U; 9], d: [U; 3], inv: U) -> U
+where
+    U: Copy + Add<Output = U> + Sub<Output = U> + Mul<Output = U>,
+{
+    let [x, y, z] = d;
+    if N <= 1 {
+        return c[0];
+    }
+    let lin = c[1] * y + c[2] * z + c[3] * x;
+    if N <= 4 {
+        return c[0] + inv * lin;
+    }
+    let quad = c[4] * (x * y)
+        + c[5] * (y * z)
+        + c[6] * (z * z)
+        + c[7] * (x * z)
+        + c[8] * ((x - y) * (x + y));
+    c[0] + inv * (lin + inv * quad)
+}
+
 /// RGB irradiance as a quadratic polynomial per channel: the Lambert factors and the
 /// basis constants folded into the 27 lighting coefficients once per batch, so each normal
 /// costs the five monomials and 3 x 9 multiply-adds.
@@ -438,67 +499,19 @@ impl<T: Real> RgbPoly<T> {
         e
     }
 
-    /// The first channel at `d inv`, where `inv = 1 / |d|`: the linear terms scaled by `inv`
-    /// and the quadratic ones by `inv^2`, so the normal is never formed. Only the terms of
-    /// the first `N` coefficients (1, 4 or 9: `lmax` 0, 1 or 2) are formed; the others must
-    /// be zero.
+    /// The first channel's coefficients, of `1, y, z, x, xy, yz, z^2, xz, x^2 - y^2`.
+    #[must_use]
+    #[inline(always)]
+    pub fn first(&self) -> &[T; 9] {
+        &self.c[0]
+    }
+
+    /// The first channel at `d inv`, where `inv = 1 / |d|`: [`first_poly`] in `T`.
     #[must_use]
     #[inline(always)]
     pub fn first_scaled<const N: usize>(&self, d: [T; 3], inv: T) -> T {
-        let [x, y, z] = d;
-        let c = &self.c[0];
-        if N <= 1 {
-            return c[0];
-        }
-        let lin = c[1] * y + c[2] * z + c[3] * x;
-        if N <= 4 {
-            return c[0] + inv * lin;
-        }
-        let quad = c[4] * (x * y)
-            + c[5] * (y * z)
-            + c[6] * (z * z)
-            + c[7] * (x * z)
-            + c[8] * ((x - y) * (x + y));
-        c[0] + inv * (lin + inv * quad)
+        first_poly::<T, N>(self.first(), d, inv)
     }
-
-    /// `out[i]` = [`first_scaled`](Self::first_scaled)`::<N>(normals[i], 1 / |normals[i]|)`,
-    /// [`rsqrt`]s taken [`LANES`] at a time. Every squared norm must lie in
-    /// `[2^-STEP, 2^STEP]` (see [`all_ordinary`]).
-    #[inline(always)]
-    pub fn first_normalized<S: Slot<T>, const N: usize>(&self, normals: &[[T; 3]], out: &mut [S]) {
-        // Both cut to the same length first, so that the chunks and the tails pair up.
-        let count = normals.len().min(out.len());
-        let (Some(normals), Some(out)) = (normals.get(..count), out.get_mut(..count)) else {
-            return;
-        };
-        // Whole chunks as arrays (constant trip counts: the loops vectorize across the
-        // lanes), then the tail one normal at a time through the same arithmetic.
-        let mut nc = normals.chunks_exact(LANES);
-        let mut oc = out.chunks_exact_mut(LANES);
-        for (n, o) in (&mut nc).zip(&mut oc) {
-            let (Ok(n), Ok(o)) = (
-                <&[[T; 3]; LANES]>::try_from(n),
-                <&mut [S; LANES]>::try_from(o),
-            ) else {
-                return;
-            };
-            let mut inv = [T::ZERO; LANES];
-            for (i, &[x, y, z]) in inv.iter_mut().zip(n) {
-                *i = rsqrt(x * x + y * y + z * z);
-            }
-            let mut e = [T::ZERO; LANES];
-            for ((e, &d), &i) in e.iter_mut().zip(n).zip(&inv) {
-                *e = self.first_scaled::<N>(d, i);
-            }
-            S::set_row(o, e);
-        }
-        for (o, &d) in oc.into_remainder().iter_mut().zip(nc.remainder()) {
-            let [x, y, z] = d;
-            o.set(self.first_scaled::<N>(d, rsqrt(x * x + y * y + z * z)));
-        }
-    }
-
     /// Row `i` of `out` (`out[3 i..3 i + 3]`) = [`eval`](Self::eval)`(normals[i])`, for
     /// `min(normals.len(), out.len() / 3)` rows.
     #[inline(always)]
@@ -564,37 +577,6 @@ mod tests {
         ];
         for (got, digits, what) in cases {
             assert_eq!(got, digits.parse::<f64>().unwrap(), "{what}");
-        }
-    }
-
-    // Output i is normal i's irradiance whatever the two lengths, in the chunks and the
-    // tail: 20 normals into 12 slots, and 12 normals into 20 (the rest untouched).
-    #[test]
-    fn first_normalized_pairs_each_normal_with_its_slot() {
-        let mut light = [0.0f64; 27];
-        for (k, l) in light.iter_mut().enumerate().take(9) {
-            *l = 0.1 * (k as f64 + 1.0) * if k % 2 == 0 { 1.0 } else { -1.0 };
-        }
-        let poly = RgbPoly::new(&light);
-        let normals: [[f64; 3]; 20] = core::array::from_fn(|i| {
-            let t = 0.3 * i as f64 + 0.1;
-            [libm::cos(t), libm::sin(t), 0.5 - 0.04 * i as f64]
-        });
-        let want = |n: [f64; 3]| {
-            let r = libm::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-            poly.eval(n.map(|c| c / r))[0]
-        };
-        for (count, slots) in [(20, 12), (12, 20)] {
-            let mut buf = [f64::NAN; 20];
-            let out = &mut buf[..slots];
-            poly.first_normalized::<_, 9>(&normals[..count], out);
-            for (i, &o) in out.iter().enumerate() {
-                if i < count.min(slots) {
-                    assert!((o - want(normals[i])).abs() < 1e-14, "{count} {slots} {i}");
-                } else {
-                    assert!(o.is_nan(), "slot {i} written");
-                }
-            }
         }
     }
 

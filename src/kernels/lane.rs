@@ -31,6 +31,17 @@ pub trait Lane<T: Real>:
     fn store(self, a: &mut [T]);
     /// `1 / sqrt(v)` per lane: `T::ONE / v.sqrt()`.
     fn inv_sqrt(self) -> Self;
+    /// The seed of [`rsqrt`](super::l2::rsqrt) per lane: `from_bits(MAGIC - to_bits(v) / 2)`
+    /// with [`RSQRT_MAGIC_F32`](super::l2::RSQRT_MAGIC_F32) or
+    /// [`RSQRT_MAGIC_F64`](super::l2::RSQRT_MAGIC_F64).
+    fn rsqrt_seed(self) -> Self;
+    /// [`rsqrt`](super::l2::rsqrt) per lane, bit for bit: the reciprocal square root of the
+    /// l <= 2 batches (the seed, then the same Newton steps in lane arithmetic).
+    #[inline(always)]
+    fn rsqrt(self) -> Self {
+        let (half, three_halves) = (Self::splat(T::HALF), Self::splat(T::from_f64(1.5)));
+        super::l2::rsqrt_refine(self, self.rsqrt_seed(), half, three_halves, T::RSQRT_STEPS)
+    }
     /// `|v|` per lane.
     fn abs(self) -> Self;
     /// The lanes where `self < o` (false for NaN), as bits: bit `i` for lane `i`.
@@ -89,6 +100,11 @@ impl<T: Real, const W: usize> Lane<T> for Simd<T, W> {
     #[inline(always)]
     fn inv_sqrt(self) -> Self {
         Simd(self.0.map(|v| T::ONE / v.sqrt()))
+    }
+
+    #[inline(always)]
+    fn rsqrt_seed(self) -> Self {
+        Simd(self.0.map(|v| v.rsqrt_seed()))
     }
 
     #[inline(always)]

@@ -112,6 +112,13 @@ pub(crate) static TABLE_F64: [[f64; 2]; TABLE_LEN] = build_table_f64();
 /// The f32 coefficient table (the f64 one rounded).
 pub(crate) static TABLE_F32: [[f32; 2]; TABLE_LEN] = build_table_f32();
 
+/// The seed constant of `Internals::rsqrt_seed` in f64 (Robertson, "A brief history of
+/// InvSqrt", 2012).
+pub(crate) const RSQRT_MAGIC_F64: u64 = 0x5fe6_eb50_c7b5_37a9;
+/// The seed constant of `Internals::rsqrt_seed` in f32 (Lomont, "Fast inverse square root",
+/// 2003).
+pub(crate) const RSQRT_MAGIC_F32: u32 = 0x5f37_5a86;
+
 /// The internals of [`Real`] for one type, next to its table: `(type, bits type, exponent
 /// bias, mantissa bits, smallest subnormal exponent, SCALE_STEP, POLE_X, rsqrt magic,
 /// Newton steps, table, polar-form table)`.
@@ -164,7 +171,7 @@ impl_internals!(
     -1074,
     256,
     0.99,
-    0x5fe6_eb50_c7b5_37a9u64,
+    RSQRT_MAGIC_F64,
     4,
     TABLE_F64,
     super::polar::POLAR_F64
@@ -177,7 +184,7 @@ impl_internals!(
     -149,
     32,
     0.9,
-    0x5f37_5a86u32,
+    RSQRT_MAGIC_F32,
     3,
     TABLE_F32,
     super::polar::POLAR_F32

@@ -56,7 +56,8 @@ unsafe fn irradiance_batch_impl<T: Real>(
     let (normals, _) = normals.as_chunks::<3>();
     // One validation pass, in the run-time selected lanes; the kernel reuses its answer.
     let ordinary = super::simd::dispatch::all_ordinary(normals);
-    // `out` is zeroed and handed over only once every check (the range included) passed.
+    // `out` is handed over (as uninitialized slots, every one of which the kernels write)
+    // only once every check (the range included) passed.
     to_status(spharm::internal::irradiance_batch_with(
         lmax as usize,
         light,
@@ -64,7 +65,7 @@ unsafe fn irradiance_batch_impl<T: Real>(
         ordinary,
         |k| {
             // SAFETY: out holds out_len >= count_normals = k elements (checked above).
-            unsafe { out.zeroed(k) }
+            unsafe { out.uninit(k) }
                 .map_err(|_| spharm::Error::BufferTooSmall { needed: k, got: 0 })
         },
         |lmax, light, normals, out| {

@@ -240,23 +240,27 @@ fn eval_rows_f64_avx2(lmax: usize, dirs: &[[f64; 3]], out: &mut [MaybeUninit<f64
 /// build's arrays. The light must be checked and exactly `(lmax+1)^2` long, every normal
 /// valid (`spharm::internal::irradiance_batch_with` passes only such calls on), and
 /// `ordinary` = [`all_ordinary`]`(normals)`.
-pub(crate) fn irradiance_rows<T: Real>(
+pub(crate) fn irradiance_rows<T: Real, S: k::Slot<T>>(
     lmax: usize,
     light: &[T],
     normals: &[[T; 3]],
     ordinary: bool,
-    out: &mut [T],
+    out: &mut [S],
 ) {
     #[cfg(target_arch = "x86_64")]
     if x86::avx2() {
         if core::mem::size_of::<T>() == 4 {
-            // SAFETY: `Real` is sealed (f32 and f64 only), so a 4-byte `T` is f32: the casts
-            // keep length, lifetime and provenance. AVX2 and FMA are available (checked).
+            // SAFETY: `Real` is sealed (f32 and f64 only), so a 4-byte `T` is f32, and `Slot`
+            // is sealed (`T` or `MaybeUninit<T>`, laid out as `T`): the casts keep length,
+            // lifetime and provenance. AVX2 and FMA are available (checked).
             unsafe {
                 let l = core::slice::from_raw_parts(light.as_ptr().cast::<f32>(), light.len());
                 let n =
                     core::slice::from_raw_parts(normals.as_ptr().cast::<[f32; 3]>(), normals.len());
-                let o = core::slice::from_raw_parts_mut(out.as_mut_ptr().cast::<f32>(), out.len());
+                let o = core::slice::from_raw_parts_mut(
+                    out.as_mut_ptr().cast::<MaybeUninit<f32>>(),
+                    out.len(),
+                );
                 irradiance_f32_avx2(lmax, l, n, ordinary, o);
             }
         } else {
@@ -265,18 +269,21 @@ pub(crate) fn irradiance_rows<T: Real>(
                 let l = core::slice::from_raw_parts(light.as_ptr().cast::<f64>(), light.len());
                 let n =
                     core::slice::from_raw_parts(normals.as_ptr().cast::<[f64; 3]>(), normals.len());
-                let o = core::slice::from_raw_parts_mut(out.as_mut_ptr().cast::<f64>(), out.len());
+                let o = core::slice::from_raw_parts_mut(
+                    out.as_mut_ptr().cast::<MaybeUninit<f64>>(),
+                    out.len(),
+                );
                 irradiance_f64_avx2(lmax, l, n, ordinary, o);
             }
         }
         return;
     }
     if core::mem::size_of::<T>() == 4 {
-        spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 8>, T>(
+        spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 8>, S>(
             lmax, light, normals, ordinary, out,
         );
     } else {
-        spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 4>, T>(
+        spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 4>, S>(
             lmax, light, normals, ordinary, out,
         );
     }
@@ -289,9 +296,9 @@ fn irradiance_f32_avx2(
     light: &[f32],
     normals: &[[f32; 3]],
     ordinary: bool,
-    out: &mut [f32],
+    out: &mut [MaybeUninit<f32>],
 ) {
-    spharm::internal::irradiance_batch_slots::<f32, super::lanes::F32x8, f32>(
+    spharm::internal::irradiance_batch_slots::<f32, super::lanes::F32x8, MaybeUninit<f32>>(
         lmax, light, normals, ordinary, out,
     );
 }
@@ -303,9 +310,9 @@ fn irradiance_f64_avx2(
     light: &[f64],
     normals: &[[f64; 3]],
     ordinary: bool,
-    out: &mut [f64],
+    out: &mut [MaybeUninit<f64>],
 ) {
-    spharm::internal::irradiance_batch_slots::<f64, super::lanes::F64x4, f64>(
+    spharm::internal::irradiance_batch_slots::<f64, super::lanes::F64x4, MaybeUninit<f64>>(
         lmax, light, normals, ordinary, out,
     );
 }
@@ -662,7 +669,7 @@ mod tests {
     // serve and past them, the irradiance rows equal that sum formed in f64 from eval's
     // basis and the Lambert factors, within 1e-14 (f64) and 2e-6 (f32) of sum |terms|.
     #[test]
-    fn irradiance_rows_are_the_lambert_weighted_basis_sum_on_both_paths() {
+    fn irradiance_rows_are_the_lambert_weighted_basis_sum_on_both_paths_bit_for_bit() {
         fn case<T: Real>(lmax: usize, normals: &[[T; 3]], tol: f64) {
             let n = (lmax + 1) * (lmax + 1);
             let light: Vec<T> = (0..n)
@@ -685,6 +692,12 @@ mod tests {
                         scale += t.abs();
                     }
                 }
+                // The lanes of both builds do the same IEEE operations: the same bits.
+                assert_eq!(
+                    a[i].to_f64().to_bits(),
+                    b[i].to_f64().to_bits(),
+                    "lmax {lmax} normal {i} {d:?}"
+                );
                 for (path, got) in [("baseline", a[i]), ("detected", b[i])] {
                     let got = got.to_f64();
                     assert!(

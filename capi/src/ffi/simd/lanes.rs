@@ -117,6 +117,15 @@ impl Lane<f32> for F32x8 {
         F32x8(unsafe { _mm256_div_ps(_mm256_set1_ps(1.0), _mm256_sqrt_ps(self.0)) })
     }
     #[inline(always)]
+    fn rsqrt_seed(self) -> Self {
+        // SAFETY: as above. The integer subtraction wraps, as the scalar seed's does.
+        F32x8(unsafe {
+            let magic = _mm256_set1_epi32(spharm::internal::kernels::RSQRT_MAGIC_F32 as i32);
+            let half_bits = _mm256_srli_epi32::<1>(_mm256_castps_si256(self.0));
+            _mm256_castsi256_ps(_mm256_sub_epi32(magic, half_bits))
+        })
+    }
+    #[inline(always)]
     fn abs(self) -> Self {
         // SAFETY: as above.
         F32x8(unsafe { _mm256_andnot_ps(_mm256_set1_ps(-0.0), self.0) })
@@ -284,6 +293,15 @@ impl Lane<f64> for F64x4 {
     fn inv_sqrt(self) -> Self {
         // SAFETY: as above.
         F64x4(unsafe { _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(self.0)) })
+    }
+    #[inline(always)]
+    fn rsqrt_seed(self) -> Self {
+        // SAFETY: as above. The integer subtraction wraps, as the scalar seed's does.
+        F64x4(unsafe {
+            let magic = _mm256_set1_epi64x(spharm::internal::kernels::RSQRT_MAGIC_F64 as i64);
+            let half_bits = _mm256_srli_epi64::<1>(_mm256_castpd_si256(self.0));
+            _mm256_castsi256_pd(_mm256_sub_epi64(magic, half_bits))
+        })
     }
     #[inline(always)]
     fn abs(self) -> Self {
