@@ -452,10 +452,12 @@ pub fn batch_slots<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
         return;
     };
     if lmax <= 2 && ordinary {
-        match lmax {
-            0 => batch_l2::<T, V, S, 1>(light, normals, out),
-            1 => batch_l2::<T, V, S, 4>(light, normals, out),
-            _ => batch_l2::<T, V, S, 9>(light, normals, out),
+        if TILED {
+            batch_l2_lanes::<T, V, S>(lmax, light, normals, out);
+        } else {
+            // Microcontrollers have no vector float unit: one normal per step gives the
+            // same bits in a fraction of the flash.
+            batch_l2_lanes::<T, Simd<T, 1>, S>(lmax, light, normals, out);
         }
         return;
     }
@@ -466,6 +468,21 @@ pub fn batch_slots<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
     // (Every normal is valid; the zero only keeps every slot written.)
     for (o, &n) in out.iter_mut().zip(normals) {
         o.set(normalize(n).map_or(T::ZERO, |u| one_normal(lmax, light, u)));
+    }
+}
+
+/// [`batch_l2`] for `lmax <= 2` in lanes `V`.
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn batch_l2_lanes<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
+    lmax: usize,
+    light: &[T],
+    normals: &[[T; 3]],
+    out: &mut [S],
+) {
+    match lmax {
+        0 => batch_l2::<T, V, S, 1>(light, normals, out),
+        1 => batch_l2::<T, V, S, 4>(light, normals, out),
+        _ => batch_l2::<T, V, S, 9>(light, normals, out),
     }
 }
 
