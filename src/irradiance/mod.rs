@@ -391,7 +391,10 @@ pub fn eval_batch_into<'a, T: Real>(
 /// [`batch_slots`] built for its run-time selected lanes). Coefficients beyond the range
 /// bound never reach the kernel: they go one normal at a time through [`eval`].
 /// `ordinary` is [`l2::all_ordinary`]`(normals)`, which the caller computes with its own
-/// lanes (and hands to the kernel too), so that the pass runs once.
+/// lanes (and hands to the kernel too), so that the pass runs once. The slots may start
+/// uninitialized (`MaybeUninit<T>`, as the C ABI passes them): on `Ok`, each of the first
+/// `normals.len()` has been written, provided the kernel writes each of them too
+/// ([`batch_slots`] does).
 #[doc(hidden)]
 pub fn eval_batch_with<'a, T: Real, S: Slot<T> + 'a>(
     lmax: usize,
