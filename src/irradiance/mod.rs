@@ -636,10 +636,11 @@ mod tests {
     use super::*;
     use core::f64::consts::PI;
 
-    // The l <= 2 batch is the one-normal polynomial at `rsqrt`'s `1/|n|`, bit for bit, for
-    // every lane width and band limit: in whole steps and in the padded last one, whatever the
-    // two lengths (20 normals into 12 slots, 12 into 20: the slots past the normals untouched).
-    // And it is R&H's polynomial at `n / |n|` (a division by libm's square root) to 1e-14.
+    // The l <= 2 batch is the one-normal polynomial (in `f64`) at `rsqrt`'s `1/|n|`, bit for
+    // bit, for every lane width and band limit: in whole steps and in the padded last one,
+    // whatever the two lengths (20 normals into 12 slots, 12 into 20: the slots past the
+    // normals untouched). And it is R&H's polynomial at `n / |n|` (a division by libm's square
+    // root) to 1e-14.
     #[test]
     fn l2_batch_is_the_polynomial_at_each_normal() {
         fn widths<const N: usize>() {
@@ -659,7 +660,7 @@ mod tests {
             });
             let one = |n: [f64; 3]| {
                 let r2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-                poly.first_scaled::<N>(n, l2::rsqrt(r2))
+                l2::first_poly::<f64, N>(poly.first(), n, l2::rsqrt(r2))
             };
             let rh = |n: [f64; 3]| {
                 let r = libm::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);

@@ -506,12 +506,6 @@ impl<T: Real> RgbPoly<T> {
         &self.c[0]
     }
 
-    /// The first channel at `d inv`, where `inv = 1 / |d|`: [`first_poly`] in `T`.
-    #[must_use]
-    #[inline(always)]
-    pub fn first_scaled<const N: usize>(&self, d: [T; 3], inv: T) -> T {
-        first_poly::<T, N>(self.first(), d, inv)
-    }
     /// Row `i` of `out` (`out[3 i..3 i + 3]`) = [`eval`](Self::eval)`(normals[i])`, for
     /// `min(normals.len(), out.len() / 3)` rows.
     #[inline(always)]
