@@ -4,7 +4,7 @@
 use super::sink::{self, Block, Produce, Sink};
 #[cfg(test)]
 use super::texels::TexelSource;
-use super::texels::basis_pairs;
+use super::texels::{LANES, basis_lanes, basis_pairs, lane_ready};
 use crate::error::{Error, prefix, prefix_mut};
 use crate::index::checked_count;
 use crate::real::Real;
@@ -41,9 +41,9 @@ fn texel_solid_angle(u0: f64, u1: f64, v0: f64, v1: f64) -> f64 {
 /// its exact solid angle (they sum to `4 pi`); sums accumulate in f64 in `out` itself (f32
 /// outputs as pairs of f32, in a few passes; `project::sink`). Cost: one basis evaluation
 /// per orbit of up to sixteen texels under the cube's symmetries about z (`Orbits`) and
-/// pass, `O(size^2 channels lmax^2 / 16)` (measured on a shared x86-64 machine under load,
-/// 6 x 256^2 x 3: 35 ms in f64 and 0.1 s in f32 at `lmax = 8`; 1.1 s and 2.2 s at
-/// `lmax = 64`).
+/// pass, on hosts four orbits at a time away from the poles,
+/// `O(size^2 channels lmax^2 / 16)` (measured on a shared x86-64 machine, 6 x 256^2 x 3:
+/// 16 ms in f64 and 42 ms in f32 at `lmax = 8`; 0.26 s and 0.6 s at `lmax = 64`).
 ///
 /// # Errors
 /// As [`equirect`](super::equirect()): [`Error::BadImage`] for a zero size or channel count;
@@ -228,123 +228,322 @@ impl<T: Real> Orbits<'_, T> {
     fn for_each_orbit(&self, mut visit: impl FnMut([i64; 3], [usize; 16])) {
         let s = self.size as i64;
         let syms = Symmetry::all();
-        let mut orbit = |d: [i64; 3]| {
-            let mut at = [0usize; 16];
-            for (a, g) in at.iter_mut().zip(syms) {
-                if let Some((f, i, j)) = texel_of(g.apply(d), s) {
-                    *a = (f * self.size + j) * self.size + i;
+        // Offsets 2 i + 1 - S from the centre, non-negative: `off(i)` for `i < count`.
+        let first = s.rem_euclid(2) ^ 1;
+        let count = (s - first + 1) / 2;
+        let off = |i: i64| first + 2 * i;
+        // The representatives: region 0 on +Z, region 1 on +X.
+        let rep = |region: usize, iu: i64, iv: i64| -> [i64; 3] {
+            if region == 0 {
+                [off(iu), -off(iv), s]
+            } else {
+                [s, -off(iv), -off(iu)]
+            }
+        };
+        // Over each region of representatives every image stays on one face, so its texel
+        // index is affine in (iu, iv): the index at (0, 0) and the steps of iu and iv.
+        let images = |d: [i64; 3]| -> [i64; 16] {
+            core::array::from_fn(|g| {
+                let (f, i, j) = texel_of(syms[g].apply(d), s).unwrap_or((0, 0, 0));
+                ((f * self.size + j) * self.size + i) as i64
+            })
+        };
+        let affine = [0, 1].map(|region| {
+            let d = |iu, iv| rep(region, iu, iv);
+            let origin = images(d(0, 0));
+            let step = |e: [i64; 3]| {
+                let image = images(e);
+                core::array::from_fn(|g| if count > 1 { image[g] - origin[g] } else { 0 })
+            };
+            let (du, dv): ([i64; 16], [i64; 16]) = (step(d(1, 0)), step(d(0, 1)));
+            (origin, du, dv)
+        });
+        let mut orbit = |region: usize, iu: i64, iv: i64| {
+            let Some(&(origin, du, dv)) = affine.get(region) else {
+                return;
+            };
+            let at = core::array::from_fn(|g| (origin[g] + du[g] * iu + dv[g] * iv) as usize);
+            visit(rep(region, iu, iv), at);
+        };
+        // In blocks of BLOCK x BLOCK offsets: each of the sixteen images of a block is a
+        // block of texels, so the texels of consecutive orbits share cache lines and pages
+        // (row by row they lie a face row apart for half the symmetries).
+        let mut bu = 0;
+        while bu < count {
+            let ue = (bu + BLOCK).min(count);
+            let mut bv = 0;
+            while bv < ue {
+                for iu in bu..ue {
+                    for iv in bv..(bv + BLOCK).min(iu + 1) {
+                        orbit(0, iu, iv); // +Z: (u, -v, 1), u >= v >= 0
+                    }
+                }
+                bv += BLOCK;
+            }
+            let mut bv = 0;
+            while bv < count {
+                for iu in bu..ue {
+                    for iv in bv..(bv + BLOCK).min(count) {
+                        orbit(1, iu, iv); // +X: (1, -v, -u), u, v >= 0
+                    }
+                }
+                bv += BLOCK;
+            }
+            bu += BLOCK;
+        }
+    }
+}
+
+/// Offsets per side of the blocks [`Orbits::for_each_orbit`] visits orbits by.
+const BLOCK: i64 = 8;
+
+/// An orbit's texel values folded for one group of channels: `[parity of l + m][m mod 4]
+/// [channel]` is a 2 x 2 matrix, row-major, times the orbit's weight (see [`Orbits`]).
+type Fold = [[[[f64; 4]; CHANNELS]; 4]; 2];
+
+/// The azimuth map of each of the first eight symmetries: `(sigma < 0, beta)`.
+fn azimuth_maps() -> [(bool, usize); 8] {
+    core::array::from_fn(|i| {
+        let (sigma, beta) = Symmetry::all()[i].azimuth();
+        (sigma < 0, beta as usize)
+    })
+}
+
+impl<T: Real> Orbits<'_, T> {
+    /// The unit direction of representative `d` and the orbit's weight: the texel's solid
+    /// angle over the size of the stabilizer (the group sum visits each texel of the orbit
+    /// that many times; symmetry 0 is the identity).
+    fn geometry(&self, d: [i64; 3], at: &[usize; 16]) -> ([f64; 3], f64) {
+        let fixed = at.iter().filter(|&&t| t == at[0]).count();
+        let p = d.map(|c| c as f64);
+        let r = libm::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        // The representative's face coordinates (u, v) give its solid angle.
+        let (u, v) = if d[2] == self.size as i64 {
+            (d[0], -d[1])
+        } else {
+            (-d[2], -d[1])
+        };
+        let (sf, h) = (self.size as f64, 2.0 / self.size as f64);
+        let (u0, v0) = ((u as f64 - 1.0) / sf, (v as f64 - 1.0) / sf);
+        let weight = texel_solid_angle(u0, u0 + h, v0, v0 + h) / fixed.max(1) as f64;
+        (p.map(|c| c / r), weight)
+    }
+
+    /// The folded texel values of the orbit `at` for channels `c0..c0 + cn`: the even and
+    /// odd parts under z -> -z (symmetries i and i + 8) summed by azimuth shift beta, plain
+    /// (`a`) and signed by sigma (`d`); the eight maps (sigma, beta) of the first eight
+    /// symmetries are distinct. Entry by entry, the matrix of order m sums them with cos and
+    /// sin of m beta pi/2, a four-point DFT in beta: `[cos, -sigma sin; sin, sigma cos]`.
+    /// Each matrix goes to `put(parity, m mod 4, channel - c0, matrix)`.
+    fn fold(
+        &self,
+        maps: &[(bool, usize); 8],
+        (at, weight): (&[usize; 16], f64),
+        (c0, cn): (usize, usize),
+        mut put: impl FnMut(usize, usize, usize, [f64; 4]),
+    ) {
+        for c in 0..cn {
+            let value = |t: usize| {
+                self.faces
+                    .get(t * self.channels + c0 + c)
+                    .map_or(0.0, |v| v.to_f64())
+            };
+            let (mut a, mut d) = ([[0.0f64; 4]; 2], [[0.0f64; 4]; 2]);
+            for (i, &(negative, beta)) in maps.iter().enumerate() {
+                let (Some(&ta), Some(&tb)) = (at.get(i), at.get(i + 8)) else {
+                    continue;
+                };
+                let (va, vb) = (value(ta), value(tb));
+                for (p, pv) in [va + vb, va - vb].into_iter().enumerate() {
+                    if let (Some(ab), Some(db)) = (a[p].get_mut(beta), d[p].get_mut(beta)) {
+                        *ab += pv;
+                        *db += if negative { -pv } else { pv };
+                    }
                 }
             }
-            visit(d, at);
-        };
-        // Odd offsets 2 i + 1 - S from the centre, non-negative.
-        let first = s.rem_euclid(2) ^ 1;
-        let mut u = first;
-        while u < s {
-            let mut v = first;
-            while v <= u {
-                orbit([u, -v, s]); // +Z: (u, -v, 1), u >= v >= 0
-                v += 2;
+            for (p, (a, d)) in a.iter().zip(&d).enumerate() {
+                let w = weight;
+                let (a02, a13) = (a[0] - a[2], a[1] - a[3]);
+                let (d02, d13) = (d[0] - d[2], d[1] - d[3]);
+                let (a_even, a_odd) = (a[0] + a[2], a[1] + a[3]);
+                let (d_even, d_odd) = (d[0] + d[2], d[1] + d[3]);
+                let rows = [
+                    [w * (a_even + a_odd), 0.0, 0.0, w * (d_even + d_odd)],
+                    [w * a02, -w * d13, w * a13, w * d02],
+                    [w * (a_even - a_odd), 0.0, 0.0, w * (d_even - d_odd)],
+                    [w * a02, w * d13, -w * a13, w * d02],
+                ];
+                for (r, row) in rows.into_iter().enumerate() {
+                    put(p, r, c, row);
+                }
             }
-            let mut v = first;
-            while v < s {
-                orbit([s, -v, -u]); // +X: (1, -v, -u), u, v >= 0
-                v += 2;
+        }
+    }
+
+    /// Adds the outputs of `block` of one orbit (unit representative `unit`) to `sink`.
+    fn one<S: Sink>(
+        &self,
+        lmax: usize,
+        block: Block,
+        sink: &mut S,
+        scratch: &mut Scratch,
+        (unit, at, weight): &Item,
+    ) {
+        let Scratch { maps, fold, .. } = scratch;
+        let n = (lmax + 1) * (lmax + 1);
+        let mut c0 = block.c0;
+        while c0 < block.c1 {
+            let cn = CHANNELS.min(block.c1 - c0);
+            self.fold(maps, (at, *weight), (c0, cn), |p, r, c, row| {
+                if let Some(f) = fold[p][r].get_mut(c) {
+                    *f = row;
+                }
+            });
+            sink.begin();
+            basis_pairs(lmax, (block.a, block.b), *unit, |l, m, yc, ys| {
+                let f = &fold[(l + m) % 2][m % 4];
+                let q = c0 * n + l * l + l;
+                for (c, f) in f.iter().enumerate().take(cn) {
+                    sink.add(q + c * n + m, f[0] * yc + f[1] * ys);
+                }
+                if m > 0 {
+                    for (c, f) in f.iter().enumerate().take(cn) {
+                        sink.add(q + c * n - m, f[2] * yc + f[3] * ys);
+                    }
+                }
+            });
+            c0 += cn;
+        }
+    }
+
+    /// [`one`](Self::one) for [`LANES`] orbits at once, each [`lane_ready`]: the basis of
+    /// all of them from one recurrence, and one sum of their terms per output.
+    // Explicit lane indices: the lane loops vectorize.
+    #[allow(clippy::needless_range_loop)]
+    fn lanes<S: Sink>(
+        &self,
+        lmax: usize,
+        block: Block,
+        sink: &mut S,
+        (maps, fold): (&[(bool, usize); 8], &mut LaneFold),
+        group: &[Item; LANES],
+    ) {
+        let n = (lmax + 1) * (lmax + 1);
+        let dirs = group.map(|(unit, _, _)| unit);
+        let mut c0 = block.c0;
+        while c0 < block.c1 {
+            let cn = CHANNELS.min(block.c1 - c0);
+            for (g, (_, at, weight)) in group.iter().enumerate() {
+                self.fold(maps, (at, *weight), (c0, cn), |p, r, c, row| {
+                    if let Some(f) = fold[p][r].get_mut(c) {
+                        for (fe, e) in f.iter_mut().zip(row) {
+                            fe[g] = e;
+                        }
+                    }
+                });
             }
-            u += 2;
+            sink.begin();
+            let mut held = [0.0f64; LANES];
+            basis_lanes(lmax, (block.a, block.b), &dirs, |l, k, y| {
+                let base = l * l + l;
+                if k > base {
+                    held = *y;
+                    return;
+                }
+                let (m, yc, ys) = if k == base {
+                    (0, *y, [0.0; LANES])
+                } else {
+                    (base - k, held, *y)
+                };
+                let f = &fold[(l + m) % 2][m % 4];
+                let q = c0 * n + base;
+                for (c, f) in f.iter().enumerate().take(cn) {
+                    let mut t = 0.0;
+                    for g in 0..LANES {
+                        t += f[0][g] * yc[g] + f[1][g] * ys[g];
+                    }
+                    sink.add(q + c * n + m, t);
+                }
+                if m > 0 {
+                    for (c, f) in f.iter().enumerate().take(cn) {
+                        let mut t = 0.0;
+                        for g in 0..LANES {
+                            t += f[2][g] * yc[g] + f[3][g] * ys[g];
+                        }
+                        sink.add(q + c * n - m, t);
+                    }
+                }
+            });
+            c0 += cn;
+        }
+    }
+}
+
+/// What [`Orbits::one`] keeps between calls: the azimuth maps and the folded values of an
+/// orbit (entries of channels a call does not use are left as they were).
+struct Scratch {
+    maps: [(bool, usize); 8],
+    fold: Fold,
+}
+
+/// The folded values of [`LANES`] orbits for [`Orbits::lanes`]: `[parity][m mod 4]
+/// [channel][entry][lane]`.
+type LaneFold = [[[[[f64; LANES]; 4]; CHANNELS]; 4]; 2];
+
+/// An orbit as the producer takes it: its unit representative, the texel index of each
+/// symmetry's image, and its weight.
+type Item = ([f64; 3], [usize; 16], f64);
+
+impl<T: Real> Orbits<'_, T> {
+    /// [`Produce::produce`] with [`LANES`] orbits at a time where [`lane_ready`], one at a
+    /// time elsewhere (only where [`TILED`](crate::kernels::tile::TILED): the lanes' fold
+    /// takes 4 KiB of stack).
+    fn produce_lanes<S: Sink>(
+        &self,
+        lmax: usize,
+        block: Block,
+        sink: &mut S,
+        scratch: &mut Scratch,
+    ) {
+        let mut fold: LaneFold = [[[[[0.0; LANES]; 4]; CHANNELS]; 4]; 2];
+        let mut group = [([0.0f64; 3], [0usize; 16], 0.0f64); LANES];
+        let mut held = 0;
+        self.for_each_orbit(|d, at| {
+            let (unit, weight) = self.geometry(d, &at);
+            if !lane_ready(lmax, unit) {
+                self.one(lmax, block, sink, scratch, &(unit, at, weight));
+                return;
+            }
+            if let Some(slot) = group.get_mut(held) {
+                *slot = (unit, at, weight);
+            }
+            held += 1;
+            if held == LANES {
+                held = 0;
+                self.lanes(lmax, block, sink, (&scratch.maps, &mut fold), &group);
+            }
+        });
+        for item in group.iter().take(held) {
+            self.one(lmax, block, sink, scratch, item);
         }
     }
 }
 
 impl<T: Real> Produce<T> for Orbits<'_, T> {
+    /// The sums are not formed item by item even for f64 outputs (`IN_ORDER`): nothing
+    /// promises the cube map the bits of another projection.
     fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
-        let n = (lmax + 1) * (lmax + 1);
-        let (size, channels) = (self.size, self.channels);
-        let syms = Symmetry::all();
-        let h = 2.0 / size as f64;
-        let sf = size as f64;
+        let scratch = &mut Scratch {
+            maps: azimuth_maps(),
+            fold: [[[[0.0; 4]; CHANNELS]; 4]; 2],
+        };
+        if crate::kernels::tile::TILED {
+            self.produce_lanes(lmax, block, sink, scratch);
+            return;
+        }
         self.for_each_orbit(|d, at| {
-            // Distinct texels of the orbit: the group sum counts each |stabilizer| times.
-            let mut distinct = 0;
-            for (k, a) in at.iter().enumerate() {
-                if !at[..k].contains(a) {
-                    distinct += 1;
-                }
-            }
-            let unit = {
-                let v = d.map(|c| c as f64);
-                let r = libm::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-                v.map(|c| c / r)
-            };
-            // The representative's face coordinates (u, v) give its solid angle.
-            let (u, v) = if d[2] == size as i64 {
-                (d[0], -d[1])
-            } else {
-                (-d[2], -d[1])
-            };
-            let (u0, v0) = ((u as f64 - 1.0) / sf, (v as f64 - 1.0) / sf);
-            let weight = texel_solid_angle(u0, u0 + h, v0, v0 + h) * distinct as f64 / 16.0;
-            let mut c0 = block.c0;
-            while c0 < block.c1 {
-                let cn = CHANNELS.min(block.c1 - c0);
-                // fold[c][parity][m mod 4] = 2 x 2 matrix, row-major: first the even and
-                // odd parts under z -> -z (the symmetries i and i + 8), then each of the
-                // eight azimuth maps adds its +-1 entries (one of cos, sin of m beta is 0).
-                let mut fold = [[[[0.0f64; 4]; 4]; 2]; CHANNELS];
-                for (i, g) in syms.iter().enumerate().take(8) {
-                    let (sigma, beta) = g.azimuth();
-                    let sg = sigma as f64;
-                    let (Some(&a), Some(&b)) = (at.get(i), at.get(i + 8)) else {
-                        continue;
-                    };
-                    for (c, fc) in fold.iter_mut().enumerate().take(cn) {
-                        let value = |t: usize| {
-                            self.faces
-                                .get(t * channels + c0 + c)
-                                .map_or(0.0, |v| v.to_f64())
-                        };
-                        let (va, vb) = (value(a), value(b));
-                        for (p, pv) in [va + vb, va - vb].into_iter().enumerate() {
-                            for (r, m) in fc[p].iter_mut().enumerate() {
-                                match (r as i64 * beta).rem_euclid(4) {
-                                    0 => {
-                                        m[0] += pv;
-                                        m[3] += sg * pv;
-                                    }
-                                    1 => {
-                                        m[1] -= sg * pv;
-                                        m[2] += pv;
-                                    }
-                                    2 => {
-                                        m[0] -= pv;
-                                        m[3] -= sg * pv;
-                                    }
-                                    _ => {
-                                        m[1] += sg * pv;
-                                        m[2] -= pv;
-                                    }
-                                }
-                            }
-                        }
-                    }
-                }
-                sink.begin();
-                basis_pairs(lmax, (block.a, block.b), unit, |l, m, yc, ys| {
-                    let (p, r) = ((l + m) % 2, m % 4);
-                    let k = l * l + l;
-                    for (c, fc) in fold.iter().enumerate().take(cn) {
-                        let f = &fc[p][r];
-                        sink.add((c0 + c) * n + k + m, weight * (f[0] * yc + f[1] * ys));
-                    }
-                    if m > 0 {
-                        for (c, fc) in fold.iter().enumerate().take(cn) {
-                            let f = &fc[p][r];
-                            sink.add((c0 + c) * n + k - m, weight * (f[2] * yc + f[3] * ys));
-                        }
-                    }
-                });
-                c0 += cn;
-            }
+            let (unit, weight) = self.geometry(d, &at);
+            self.one(lmax, block, sink, scratch, &(unit, at, weight));
         });
     }
 }

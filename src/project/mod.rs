@@ -131,7 +131,7 @@ mod tests {
 
     /// The orbit form of the cube map projection (one basis evaluation per orbit of the
     /// sixteen symmetries about z) against the per-texel form, f64 and f32, even and odd
-    /// sizes, 1 to 5 channels, several f32 passes.
+    /// sizes, 1 to 5 channels, several f32 passes, one and several blocks of orbits.
     #[test]
     fn cubemap_orbits_equal_per_texel_form() {
         use super::cubemap::CubeTexels;
@@ -146,6 +146,9 @@ mod tests {
             (9, 6, 4),
             (12, 7, 5),
             (16, 8, 3),
+            // Several blocks of orbits, the last ones partial.
+            (3, 17, 2),
+            (2, 18, 2),
         ] {
             let n = (lmax + 1) * (lmax + 1);
             let px = pixels(6 * size * size * ch, (lmax * 100 + size) as u64);

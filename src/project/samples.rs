@@ -131,7 +131,7 @@ impl<T: Real> Produce<T> for Samples<'_, T> {
                 // One output at a time, its lanes in sample order (the output's place in
                 // the pass's sequence is the same for every lane).
                 sink.begin();
-                basis_lanes(lmax, orders, &dirs, |k, y| {
+                basis_lanes(lmax, orders, &dirs, |_, k, y| {
                     if S::IN_ORDER {
                         let at = sink.mark();
                         for g in 0..LANES {

@@ -35,7 +35,7 @@ pub(super) fn lane_ready(lmax: usize, d: [f64; 3]) -> bool {
     d[2].abs() <= f64::POLE_X && (lmax <= 89 || lmax as f64 * libm::log2(rho2) >= -500.0)
 }
 
-/// [`basis_orders`] at `LANES` directions at once, each [`lane_ready`]: `emit(k, y)` with
+/// [`basis_orders`] at `LANES` directions at once, each [`lane_ready`]: `emit(l, k, y)` with
 /// `y[g]` the value at direction `g`, bit for bit the scalar recurrence's (the same
 /// operations in the same order), the coefficients computed once for all lanes.
 // Explicit lane indices: the lane loops vectorize.
@@ -45,12 +45,12 @@ pub(super) fn basis_lanes(
     lmax: usize,
     (a, b): (usize, usize),
     dirs: &[[f64; 3]; LANES],
-    mut emit: impl FnMut(usize, &[f64; LANES]),
+    mut emit: impl FnMut(usize, usize, &[f64; LANES]),
 ) {
     let z = dirs.map(|d| d[2]);
     if a == 0 {
         let (mut p1, mut p2) = ([f64::Y00; LANES], [0.0; LANES]);
-        emit(0, &p1);
+        emit(0, 0, &p1);
         for l in 1..=lmax {
             let [ca, cb] = coefficients::<f64>(l, 0);
             for g in 0..LANES {
@@ -59,7 +59,7 @@ pub(super) fn basis_lanes(
                 p2[g] = p1[g];
                 p1[g] = p;
             }
-            emit(l * l + l, &p1);
+            emit(l, l * l + l, &p1);
         }
     }
     let mut sc = [core::f64::consts::SQRT_2 * f64::Y00; LANES];
@@ -76,8 +76,8 @@ pub(super) fn basis_lanes(
         }
         let (mut pc, mut ps) = (sc, ss);
         let (mut qc, mut qs) = ([0.0; LANES], [0.0; LANES]);
-        emit(m * m + 2 * m, &pc);
-        emit(m * m, &ps);
+        emit(m, m * m + 2 * m, &pc);
+        emit(m, m * m, &ps);
         for l in m + 1..=lmax {
             let [ca, cb] = coefficients::<f64>(l, m);
             for g in 0..LANES {
@@ -90,8 +90,8 @@ pub(super) fn basis_lanes(
                 ps[g] = ns;
             }
             let k = l * l + l;
-            emit(k + m, &pc);
-            emit(k - m, &ps);
+            emit(l, k + m, &pc);
+            emit(l, k - m, &ps);
         }
     }
 }
