@@ -309,19 +309,29 @@ impl Iterator for ClampedCosine {
 /// `P_l` by Bonnet's recurrence `l P_l = (2l-1) x P_{l-1} - (l-1) P_{l-2}`, stable on
 /// `[-1, 1]`. Cost: `O(cutoff)`.
 fn delta_irradiance(cutoff: usize, delta: f64, x: f64) -> f64 {
-    let (mut p_prev, mut p) = (0.0f64, 1.0f64);
-    let mut e = 0.0f64;
+    delta_irradiance_lanes(cutoff, delta, [x])[0]
+}
+
+/// [`delta_irradiance`] at `N` points at once, each lane bit for bit the one-point value
+/// (the factors `a_l w_l`, with their divisions, are formed once for all lanes).
+fn delta_irradiance_lanes<const N: usize>(cutoff: usize, delta: f64, x: [f64; N]) -> [f64; N] {
+    let (mut p_prev, mut p) = ([0.0f64; N], [1.0f64; N]);
+    let mut e = [0.0f64; N];
     for (l, (a, w)) in ClampedCosine::new()
         .zip(Cesaro::new(cutoff, delta))
         .enumerate()
         .take(cutoff + 1)
     {
-        if l >= 1 {
-            let next = ((2 * l - 1) as f64 * x * p - (l - 1) as f64 * p_prev) / l as f64;
-            p_prev = p;
-            p = next;
+        let aw = a * w;
+        for j in 0..N {
+            if l >= 1 {
+                let next =
+                    ((2 * l - 1) as f64 * x[j] * p[j] - (l - 1) as f64 * p_prev[j]) / l as f64;
+                p_prev[j] = p[j];
+                p[j] = next;
+            }
+            e[j] += aw * p[j];
         }
-        e += a * w * p;
     }
     e
 }
@@ -353,12 +363,26 @@ fn at_least(cutoff: usize, delta: f64, floor: f64) -> bool {
     let h = PI / n as f64;
     let theta = |i: usize| PI - h * i as f64;
     let e_at = |t: f64| delta_irradiance(cutoff, delta, <f64 as Real>::cos(t));
-    let sample = |i: usize| match i {
-        0 => delta_irradiance(cutoff, delta, -1.0),
-        _ if i == n => delta_irradiance(cutoff, delta, 1.0),
-        _ => e_at(theta(i)),
+    let x_at = |i: usize| match i {
+        0 => -1.0,
+        _ if i == n => 1.0,
+        _ => <f64 as Real>::cos(theta(i)),
     };
-    let mut prev = sample(1); // the mirror image of sample -1
+    // The samples, LANES at a time from `base` (they are read in increasing order).
+    const LANES: usize = 8;
+    let (mut base, mut block) = (usize::MAX, [0.0f64; LANES]);
+    let mut sample = |i: usize| {
+        if base > i || i - base >= LANES {
+            base = i;
+            block = delta_irradiance_lanes(
+                cutoff,
+                delta,
+                core::array::from_fn(|j| x_at((i + j).min(n))),
+            );
+        }
+        block.get(i - base).copied().unwrap_or(f64::NAN)
+    };
+    let mut prev = delta_irradiance(cutoff, delta, x_at(1)); // the mirror image of sample -1
     let mut cur = sample(0);
     for i in 0..=n {
         if cur < floor {
@@ -409,13 +433,18 @@ fn golden_min(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
 /// The smallest Cesaro order `delta` (to a relative `1e-9`, rounded up) for which the
 /// windowed irradiance of one directional light, window cutoff `cutoff`, is at least
 /// [`NON_NEGATIVE_MARGIN`] everywhere: doubling from 1 to bracket it, then bisection.
-fn non_negative_order(cutoff: usize) -> f64 {
+/// `None` as soon as `give_up(lo)` holds for an order `lo` known to fail (the answer is
+/// above it).
+fn non_negative_order(cutoff: usize, give_up: impl Fn(f64) -> bool) -> Option<f64> {
     let ok = |d: f64| at_least(cutoff, d, NON_NEGATIVE_MARGIN);
     if ok(0.0) {
-        return 0.0;
+        return Some(0.0);
     }
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
     for _ in 0..64 {
+        if give_up(lo) {
+            return None;
+        }
         if ok(hi) {
             break;
         }
@@ -426,6 +455,9 @@ fn non_negative_order(cutoff: usize) -> f64 {
         if hi - lo <= 1e-9 * hi {
             break;
         }
+        if give_up(lo) {
+            return None;
+        }
         let mid = 0.5 * (lo + hi);
         if ok(mid) {
             hi = mid;
@@ -433,21 +465,38 @@ fn non_negative_order(cutoff: usize) -> f64 {
             lo = mid;
         }
     }
-    hi
+    Some(hi)
 }
 
-/// The window of [`non_negative_delta`]: `(cutoff, delta)`.
+/// The window of [`non_negative_delta`]: `(cutoff, delta)`, the least error of the cutoffs
+/// `lmax-3..=lmax` (ties to the larger cutoff).
+///
+/// The error of a cutoff grows with its order (every `w_l` falls), so a cutoff whose error at
+/// an order known to fail already exceeds the best so far cannot win: its search stops
+/// there. The likely winners (`lmax` and the largest `c = 2 mod 4`) go first, so the others
+/// mostly stop early; the result is that of searching every cutoff to the end.
 fn non_negative_window(lmax: usize) -> (usize, f64) {
-    let mut best = (lmax, non_negative_order(lmax));
-    let mut best_err = window_error(lmax, best.0, best.1);
-    for cutoff in (lmax.saturating_sub(3)..lmax).rev() {
-        let delta = non_negative_order(cutoff);
+    let first = lmax.saturating_sub(3);
+    let likely = (first..=lmax).rev().find(|c| c % 4 == 2).unwrap_or(lmax);
+    let mut best: Option<(usize, f64, f64)> = None;
+    let order = [lmax, likely].into_iter().chain((first..lmax).rev());
+    for (i, cutoff) in order.enumerate() {
+        if i > 1 && cutoff == likely || i == 1 && likely == lmax {
+            continue;
+        }
+        // 1e-12: the error is rounded, and only a margin far above that is exact pruning.
+        let bound = best.map_or(f64::INFINITY, |b| b.2 * (1.0 + 1e-12));
+        let Some(delta) = non_negative_order(cutoff, |lo| window_error(lmax, cutoff, lo) > bound)
+        else {
+            continue;
+        };
         let err = window_error(lmax, cutoff, delta);
-        if err < best_err {
-            (best, best_err) = ((cutoff, delta), err);
+        let wins = best.is_none_or(|(c, _, e)| err < e || err == e && cutoff > c);
+        if wins {
+            best = Some((cutoff, delta, err));
         }
     }
-    best
+    best.map_or((lmax, 0.0), |(c, d, _)| (c, d))
 }
 
 /// The least-blurring Cesaro window under which the irradiance of a single directional
@@ -469,8 +518,10 @@ fn non_negative_window(lmax: usize) -> (usize, f64) {
 ///   `tests/window.rs` checks up to `lmax = 40` that no cutoff below `lmax - 3` does better
 ///   and that the error never grows with `lmax`.
 ///
-/// The minimum over `t` comes from `8 (cutoff+1)` samples in `t`, the low ones refined by
-/// golden-section search, inside a bisection on `delta`. Because `E` is linear in the
+/// The minimum over `t` comes from `8 (cutoff+1)` samples in `t` (eight at a time), the low
+/// ones refined by golden-section search, inside a bisection on `delta`; a cutoff's
+/// bisection stops once its error at an order known to fail exceeds the best cutoff's (the
+/// error grows with the order, so it cannot win). Because `E` is linear in the
 /// lighting, the same window keeps the irradiance of any set of directional lights of
 /// positive intensity non-negative. The parameters can be read back from the window:
 /// `cutoff` is the last `l` with `w_l > 0` and `delta = cutoff (1/w_1 - 1)`. What the window
@@ -478,9 +529,10 @@ fn non_negative_window(lmax: usize) -> (usize, f64) {
 /// `delta = 0.3763` (`w = 1, 0.8417, 0.6115`), `lmax = 16` gives `cutoff = 14`,
 /// `delta = 0.1937`.
 ///
-/// Cost: about `1000 (lmax+1)^2` steps of a Legendre recurrence (four bisections of about 35
-/// steps, each sampling `8 (cutoff+1)` angles): 0.4 ms at `lmax = 8`, 50 ms at 64 and 0.8 s
-/// at the largest accepted `lmax`, 256, on x86-64; nothing is cached, so compute it once.
+/// Cost: at most about `1000 (lmax+1)^2` steps of a Legendre recurrence (four bisections of
+/// about 35 steps, each sampling `8 (cutoff+1)` angles), usually one bisection and parts of
+/// the others: on a shared x86-64 machine 0.1 ms at `lmax = 8`, 3.4 ms at 64 and 52 ms at the
+/// largest accepted `lmax`, 256; nothing is cached, so compute it once.
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::LmaxTooLarge`] for `lmax > 256`,
@@ -562,6 +614,41 @@ mod tests {
         }
         let got = window_error(lmax, cutoff, delta);
         assert!((got - want).abs() <= 1e-14 * want, "{got} vs {want}");
+    }
+
+    // The lanes are the one-point recurrence, lane for lane, bit for bit.
+    #[test]
+    fn delta_irradiance_lanes_are_the_one_point_values() {
+        for (cutoff, delta) in [(0, 0.0), (2, 0.4), (9, 1.5), (40, 0.2), (256, 3.0)] {
+            let x: [f64; 8] = core::array::from_fn(|j| -1.0 + 0.29 * j as f64);
+            let lanes = delta_irradiance_lanes(cutoff, delta, x);
+            for (e, &x) in lanes.iter().zip(&x) {
+                let one = delta_irradiance_lanes(cutoff, delta, [x])[0];
+                assert_eq!(e.to_bits(), one.to_bits(), "cutoff {cutoff} x {x}");
+            }
+        }
+    }
+
+    // Stopping a cutoff's search once its error bound exceeds the best gives the window
+    // that searching every cutoff to the end and taking the least error gives.
+    #[test]
+    fn pruned_window_is_the_exhaustive_one() {
+        for lmax in 0..=24usize {
+            let mut want = (lmax, 0.0, f64::INFINITY);
+            for cutoff in (lmax.saturating_sub(3)..=lmax).rev() {
+                let delta = non_negative_order(cutoff, |_| false).unwrap();
+                let err = window_error(lmax, cutoff, delta);
+                if err < want.2 {
+                    want = (cutoff, delta, err);
+                }
+            }
+            let got = non_negative_window(lmax);
+            assert_eq!(
+                (got.0, got.1.to_bits()),
+                (want.0, want.1.to_bits()),
+                "lmax {lmax}"
+            );
+        }
     }
 
     #[test]
