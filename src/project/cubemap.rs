@@ -248,7 +248,7 @@ impl<T: Real> Orbits<'_, T> {
                 ((f * self.size + j) * self.size + i) as i64
             })
         };
-        let affine = [0, 1].map(|region| {
+        for region in 0..2 {
             let d = |iu, iv| rep(region, iu, iv);
             let origin = images(d(0, 0));
             let step = |e: [i64; 3]| {
@@ -256,40 +256,28 @@ impl<T: Real> Orbits<'_, T> {
                 core::array::from_fn(|g| if count > 1 { image[g] - origin[g] } else { 0 })
             };
             let (du, dv): ([i64; 16], [i64; 16]) = (step(d(1, 0)), step(d(0, 1)));
-            (origin, du, dv)
-        });
-        let mut orbit = |region: usize, iu: i64, iv: i64| {
-            let Some(&(origin, du, dv)) = affine.get(region) else {
-                return;
-            };
-            let at = core::array::from_fn(|g| (origin[g] + du[g] * iu + dv[g] * iv) as usize);
-            visit(rep(region, iu, iv), at);
-        };
-        // In blocks of BLOCK x BLOCK offsets: each of the sixteen images of a block is a
-        // block of texels, so the texels of consecutive orbits share cache lines and pages
-        // (row by row they lie a face row apart for half the symmetries).
-        let mut bu = 0;
-        while bu < count {
-            let ue = (bu + BLOCK).min(count);
-            let mut bv = 0;
-            while bv < ue {
-                for iu in bu..ue {
-                    for iv in bv..(bv + BLOCK).min(iu + 1) {
-                        orbit(0, iu, iv); // +Z: (u, -v, 1), u >= v >= 0
+            // +Z: u >= v >= 0, a triangle; +X: u, v >= 0.
+            let v_end = |iu: i64| if region == 0 { iu + 1 } else { count };
+            // In blocks of BLOCK x BLOCK offsets: each of the sixteen images of a block is
+            // a block of texels, so the texels of consecutive orbits share cache lines and
+            // pages (row by row they lie a face row apart for half the symmetries).
+            let mut bu = 0;
+            while bu < count {
+                let ue = (bu + BLOCK).min(count);
+                let mut bv = 0;
+                while bv < v_end(ue - 1) {
+                    for iu in bu..ue {
+                        for iv in bv..(bv + BLOCK).min(v_end(iu)) {
+                            let at = core::array::from_fn(|g| {
+                                (origin[g] + du[g] * iu + dv[g] * iv) as usize
+                            });
+                            visit(d(iu, iv), at);
+                        }
                     }
+                    bv += BLOCK;
                 }
-                bv += BLOCK;
+                bu += BLOCK;
             }
-            let mut bv = 0;
-            while bv < count {
-                for iu in bu..ue {
-                    for iv in bv..(bv + BLOCK).min(count) {
-                        orbit(1, iu, iv); // +X: (1, -v, -u), u, v >= 0
-                    }
-                }
-                bv += BLOCK;
-            }
-            bu += BLOCK;
         }
     }
 }

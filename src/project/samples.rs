@@ -94,13 +94,30 @@ struct Samples<'a, T> {
     weights: &'a [T],
 }
 
+/// Samples taken together where the sink may add their terms in f64 first (the f32
+/// pairs): the more, the fewer updates of the pairs, which cost more than a term.
+const WIDE: usize = 16;
+
 impl<T: Real> Produce<T> for Samples<'_, T> {
-    /// Samples [`LANES`] at a time where [`lane_ready`] (the same values; for f64 outputs
-    /// added to each output in sample order, so the sums are those of one sample at a time,
-    /// for f32 outputs the lanes' terms summed in f64 first), one at a time elsewhere.
+    /// Samples [`LANES`] at a time where [`lane_ready`] for sinks that sum item by item (f64
+    /// outputs: each lane added to each output in sample order, so the sums are those of one
+    /// sample at a time), [`WIDE`] at a time for the others (f32 outputs: the lanes' terms
+    /// summed in f64 first), the same basis values either way; one at a time elsewhere.
     fn produce<S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
+        // Microcontrollers have no lanes (`lane_ready` is false): no wide group on their stack.
+        if S::IN_ORDER || !crate::kernels::tile::TILED {
+            self.produce_by::<LANES, S>(lmax, block, sink);
+        } else {
+            self.produce_by::<WIDE, S>(lmax, block, sink);
+        }
+    }
+}
+
+impl<T: Real> Samples<'_, T> {
+    /// [`Produce::produce`] with `N` lane-ready samples at a time.
+    fn produce_by<const N: usize, S: Sink>(&mut self, lmax: usize, block: Block, sink: &mut S) {
         let orders = (block.a, block.b);
-        let mut group = [([0.0f64; 3], 0.0f64); LANES];
+        let mut group = [([0.0f64; 3], 0.0f64); N];
         let mut held = 0;
         let one = |sink: &mut S, u: [f64; 3], wv: f64| {
             sink.begin();
@@ -124,7 +141,7 @@ impl<T: Real> Produce<T> for Samples<'_, T> {
                 *slot = (u, wv);
             }
             held += 1;
-            if held == LANES {
+            if held == N {
                 held = 0;
                 let dirs = group.map(|(u, _)| u);
                 let wv = group.map(|(_, w)| w);
@@ -134,13 +151,13 @@ impl<T: Real> Produce<T> for Samples<'_, T> {
                 basis_lanes(lmax, orders, &dirs, |_, k, y| {
                     if S::IN_ORDER {
                         let at = sink.mark();
-                        for g in 0..LANES {
+                        for g in 0..N {
                             sink.seek(at);
                             sink.add(k, wv[g] * y[g]);
                         }
                     } else {
                         let mut t = 0.0;
-                        for g in 0..LANES {
+                        for g in 0..N {
                             t += wv[g] * y[g];
                         }
                         sink.add(k, t);

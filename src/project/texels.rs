@@ -17,7 +17,7 @@ pub(super) fn nonzero(n: usize) -> usize {
     n.max(1)
 }
 
-/// Directions taken together by [`basis_lanes`].
+/// Directions taken together by [`basis_lanes`] where the sums go item by item.
 pub(super) const LANES: usize = 4;
 
 /// Whether [`basis_lanes`] reproduces [`basis_orders`] at the unit direction `d` for bands
@@ -35,25 +35,25 @@ pub(super) fn lane_ready(lmax: usize, d: [f64; 3]) -> bool {
     d[2].abs() <= f64::POLE_X && (lmax <= 89 || lmax as f64 * libm::log2(rho2) >= -500.0)
 }
 
-/// [`basis_orders`] at `LANES` directions at once, each [`lane_ready`]: `emit(l, k, y)` with
+/// [`basis_orders`] at `N` directions at once, each [`lane_ready`]: `emit(l, k, y)` with
 /// `y[g]` the value at direction `g`, bit for bit the scalar recurrence's (the same
 /// operations in the same order), the coefficients computed once for all lanes.
 // Explicit lane indices: the lane loops vectorize.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-pub(super) fn basis_lanes(
+pub(super) fn basis_lanes<const N: usize>(
     lmax: usize,
     (a, b): (usize, usize),
-    dirs: &[[f64; 3]; LANES],
-    mut emit: impl FnMut(usize, usize, &[f64; LANES]),
+    dirs: &[[f64; 3]; N],
+    mut emit: impl FnMut(usize, usize, &[f64; N]),
 ) {
     let z = dirs.map(|d| d[2]);
     if a == 0 {
-        let (mut p1, mut p2) = ([f64::Y00; LANES], [0.0; LANES]);
+        let (mut p1, mut p2) = ([f64::Y00; N], [0.0; N]);
         emit(0, 0, &p1);
         for l in 1..=lmax {
             let [ca, cb] = coefficients::<f64>(l, 0);
-            for g in 0..LANES {
+            for g in 0..N {
                 let ax = ca * z[g];
                 let p = ax * p1[g] - cb * p2[g];
                 p2[g] = p1[g];
@@ -62,11 +62,11 @@ pub(super) fn basis_lanes(
             emit(l, l * l + l, &p1);
         }
     }
-    let mut sc = [core::f64::consts::SQRT_2 * f64::Y00; LANES];
-    let mut ss = [0.0; LANES];
+    let mut sc = [core::f64::consts::SQRT_2 * f64::Y00; N];
+    let mut ss = [0.0; N];
     for m in 1..b.min(lmax + 1) {
         let [f, _] = coefficients::<f64>(m, m);
-        for g in 0..LANES {
+        for g in 0..N {
             let ([x, y, _], c, s) = (dirs[g], sc[g], ss[g]);
             sc[g] = f * (c * x - s * y);
             ss[g] = f * (c * y + s * x);
@@ -75,12 +75,12 @@ pub(super) fn basis_lanes(
             continue;
         }
         let (mut pc, mut ps) = (sc, ss);
-        let (mut qc, mut qs) = ([0.0; LANES], [0.0; LANES]);
+        let (mut qc, mut qs) = ([0.0; N], [0.0; N]);
         emit(m, m * m + 2 * m, &pc);
         emit(m, m * m, &ps);
         for l in m + 1..=lmax {
             let [ca, cb] = coefficients::<f64>(l, m);
-            for g in 0..LANES {
+            for g in 0..N {
                 let ax = ca * z[g];
                 let nc = ax * pc[g] - cb * qc[g];
                 let ns = ax * ps[g] - cb * qs[g];
