@@ -368,8 +368,9 @@ fn at_least(cutoff: usize, delta: f64, floor: f64) -> bool {
         _ if i == n => 1.0,
         _ => <f64 as Real>::cos(theta(i)),
     };
-    // The samples, LANES at a time from `base` (they are read in increasing order).
-    const LANES: usize = 8;
+    // The samples, LANES at a time from `base` (they are read in increasing order); one at
+    // a time on microcontrollers, whose stacks are small and which have no vector lanes.
+    const LANES: usize = if crate::kernels::tile::TILED { 8 } else { 1 };
     let (mut base, mut block) = (usize::MAX, [0.0f64; LANES]);
     let mut sample = |i: usize| {
         if base > i || i - base >= LANES {
@@ -518,10 +519,10 @@ fn non_negative_window(lmax: usize) -> (usize, f64) {
 ///   `tests/window.rs` checks up to `lmax = 40` that no cutoff below `lmax - 3` does better
 ///   and that the error never grows with `lmax`.
 ///
-/// The minimum over `t` comes from `8 (cutoff+1)` samples in `t` (eight at a time), the low
-/// ones refined by golden-section search, inside a bisection on `delta`; a cutoff's
-/// bisection stops once its error at an order known to fail exceeds the best cutoff's (the
-/// error grows with the order, so it cannot win). Because `E` is linear in the
+/// The minimum over `t` comes from `8 (cutoff+1)` samples in `t` (eight at a time on
+/// hosts), the low ones refined by golden-section search, inside a bisection on `delta`; a
+/// cutoff's bisection stops once its error at an order known to fail exceeds the best
+/// cutoff's (the error grows with the order, so it cannot win). Because `E` is linear in the
 /// lighting, the same window keeps the irradiance of any set of directional lights of
 /// positive intensity non-negative. The parameters can be read back from the window:
 /// `cutoff` is the last `l` with `w_l > 0` and `delta = cutoff (1/w_1 - 1)`. What the window
