@@ -43,7 +43,8 @@ fn texel_solid_angle(u0: f64, u1: f64, v0: f64, v1: f64) -> f64 {
 /// per orbit of up to sixteen texels under the cube's symmetries about z (`Orbits`) and
 /// pass, on hosts four orbits at a time away from the poles,
 /// `O(size^2 channels lmax^2 / 16)` (measured on a shared x86-64 machine, 6 x 256^2 x 3:
-/// 16 ms in f64 and 42 ms in f32 at `lmax = 8`; 0.26 s and 0.6 s at `lmax = 64`).
+/// 10 to 16 ms in f64 and 28 to 42 ms in f32 at `lmax = 8`; 0.2 to 0.26 s and 0.47 to 0.6 s
+/// at `lmax = 64`, as the load varies).
 ///
 /// # Errors
 /// As [`equirect`](super::equirect()): [`Error::BadImage`] for a zero size or channel count;

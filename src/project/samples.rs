@@ -15,8 +15,9 @@ use crate::real::Real;
 /// the recurrence's coefficients, summed in `out` itself (f64, sample by sample: the
 /// streaming accumulator's sums bit for bit); f32 outputs are summed as pairs of f32 (about
 /// 48 bits) in a few passes over the samples, each evaluating the basis for a range of
-/// orders only (module `sink`). Measured on a shared x86-64 machine under load, 65536
-/// samples: 5 ms (f64) and 10 ms (f32) at `lmax = 8`; 0.4 s and 0.8 s at `lmax = 64`.
+/// orders only (module `sink`), on hosts sixteen samples per update of a pair. Measured on
+/// a shared x86-64 machine, 65536 samples: 4.7 ms (f64) and 5.6 ms (f32) at `lmax = 8`;
+/// 0.13 s and 0.28 s at `lmax = 64`.
 ///
 /// # Errors
 /// Nothing is written on error. [`Error::BufferTooSmall`] when `values` or `weights` is
