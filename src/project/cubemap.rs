@@ -4,7 +4,7 @@
 use super::sink::{self, Block, Produce, Sink};
 #[cfg(test)]
 use super::texels::TexelSource;
-use super::texels::{LANES, basis_lanes, basis_pairs, lane_ready};
+use super::texels::{LANES, basis_lanes, basis_pairs, lane_ready, pairs};
 use crate::error::{Error, prefix, prefix_mut};
 use crate::index::checked_count;
 use crate::real::Real;
@@ -432,37 +432,34 @@ impl<T: Real> Orbits<'_, T> {
                 });
             }
             sink.begin();
-            let mut held = [0.0f64; LANES];
-            basis_lanes(lmax, (block.a, block.b), &dirs, |l, k, y| {
-                let base = l * l + l;
-                if k > base {
-                    held = *y;
-                    return;
-                }
-                let (m, yc, ys) = if k == base {
-                    (0, *y, [0.0; LANES])
-                } else {
-                    (base - k, held, *y)
-                };
-                let f = &fold[(l + m) % 2][m % 4];
-                let q = c0 * n + base;
-                for (c, f) in f.iter().enumerate().take(cn) {
-                    let mut t = 0.0;
-                    for g in 0..LANES {
-                        t += f[0][g] * yc[g] + f[1][g] * ys[g];
-                    }
-                    sink.add(q + c * n + m, t);
-                }
-                if m > 0 {
-                    for (c, f) in f.iter().enumerate().take(cn) {
-                        let mut t = 0.0;
-                        for g in 0..LANES {
-                            t += f[2][g] * yc[g] + f[3][g] * ys[g];
+            basis_lanes(
+                lmax,
+                (block.a, block.b),
+                &dirs,
+                pairs(
+                    [0.0f64; LANES],
+                    |l, m, yc: [f64; LANES], ys: [f64; LANES]| {
+                        let f = &fold[(l + m) % 2][m % 4];
+                        let q = c0 * n + l * l + l;
+                        for (c, f) in f.iter().enumerate().take(cn) {
+                            let mut t = 0.0;
+                            for g in 0..LANES {
+                                t += f[0][g] * yc[g] + f[1][g] * ys[g];
+                            }
+                            sink.add(q + c * n + m, t);
                         }
-                        sink.add(q + c * n - m, t);
-                    }
-                }
-            });
+                        if m > 0 {
+                            for (c, f) in f.iter().enumerate().take(cn) {
+                                let mut t = 0.0;
+                                for g in 0..LANES {
+                                    t += f[2][g] * yc[g] + f[3][g] * ys[g];
+                                }
+                                sink.add(q + c * n - m, t);
+                            }
+                        }
+                    },
+                ),
+            );
             c0 += cn;
         }
     }

@@ -45,12 +45,12 @@ pub(super) fn basis_lanes<const N: usize>(
     lmax: usize,
     (a, b): (usize, usize),
     dirs: &[[f64; 3]; N],
-    mut emit: impl FnMut(usize, usize, &[f64; N]),
+    mut emit: impl FnMut(usize, usize, [f64; N]),
 ) {
     let z = dirs.map(|d| d[2]);
     if a == 0 {
         let (mut p1, mut p2) = ([f64::Y00; N], [0.0; N]);
-        emit(0, 0, &p1);
+        emit(0, 0, p1);
         for l in 1..=lmax {
             let [ca, cb] = coefficients::<f64>(l, 0);
             for g in 0..N {
@@ -59,7 +59,7 @@ pub(super) fn basis_lanes<const N: usize>(
                 p2[g] = p1[g];
                 p1[g] = p;
             }
-            emit(l, l * l + l, &p1);
+            emit(l, l * l + l, p1);
         }
     }
     let mut sc = [core::f64::consts::SQRT_2 * f64::Y00; N];
@@ -76,8 +76,8 @@ pub(super) fn basis_lanes<const N: usize>(
         }
         let (mut pc, mut ps) = (sc, ss);
         let (mut qc, mut qs) = ([0.0; N], [0.0; N]);
-        emit(m, m * m + 2 * m, &pc);
-        emit(m, m * m, &ps);
+        emit(m, m * m + 2 * m, pc);
+        emit(m, m * m, ps);
         for l in m + 1..=lmax {
             let [ca, cb] = coefficients::<f64>(l, m);
             for g in 0..N {
@@ -90,8 +90,8 @@ pub(super) fn basis_lanes<const N: usize>(
                 ps[g] = ns;
             }
             let k = l * l + l;
-            emit(l, k + m, &pc);
-            emit(l, k - m, &ps);
+            emit(l, k + m, pc);
+            emit(l, k - m, ps);
         }
     }
 }
@@ -104,20 +104,30 @@ pub(super) fn basis_pairs(
     lmax: usize,
     orders: (usize, usize),
     dir: [f64; 3],
-    mut emit: impl FnMut(usize, usize, f64, f64),
+    emit: impl FnMut(usize, usize, f64, f64),
 ) {
-    // basis_orders emits (l, +m) then (l, -m) for m > 0, and (l, 0) alone.
-    let mut held = 0.0;
-    basis_orders(lmax, orders, dir, |l, k, y| {
+    basis_orders(lmax, orders, dir, pairs(0.0, emit));
+}
+
+/// The walk `emit(l, k, y)` of [`basis_orders`] or [`basis_lanes`] (`(l, +m)` then
+/// `(l, -m)` for `m > 0`, `(l, 0)` alone) as `emit(l, m, Y_{l,m}, Y_{l,-m})`, `zero` for the
+/// second when `m == 0`.
+#[inline(always)]
+pub(super) fn pairs<V: Copy>(
+    zero: V,
+    mut emit: impl FnMut(usize, usize, V, V),
+) -> impl FnMut(usize, usize, V) {
+    let mut held = zero;
+    move |l, k, y| {
         let base = l * l + l;
         if k == base {
-            emit(l, 0, y, 0.0);
+            emit(l, 0, y, zero);
         } else if k > base {
             held = y;
         } else {
             emit(l, base - k, held, y);
         }
-    });
+    }
 }
 
 #[cfg(test)]
