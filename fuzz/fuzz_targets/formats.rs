@@ -382,12 +382,10 @@ fn accumulate<T: FormatsFfi>(r: &mut Input) {
         );
         // N += 1, W += weight.
         let (a, b) = (acc.initial(), acc.data());
-        assert_eq!(b[0].to_bits(), (a[0] + 1.0).to_bits(), "accumulate: N");
-        assert_eq!(
-            b[1].to_bits(),
-            (a[1] + weight.to_f64()).to_bits(),
-            "accumulate: W"
-        );
+        let n = a[0] + 1.0;
+        assert!(same_result(b[0], n), "accumulate: N {n} {}", b[0]);
+        let w = a[1] + weight.to_f64();
+        assert!(same_result(b[1], w), "accumulate: W {w} {}", b[1]);
     } else {
         assert!(acc.unchanged(), "accumulate: state written on error {st}");
     }
@@ -516,7 +514,7 @@ fn merge(r: &mut Input) {
             .take(len)
             .enumerate()
         {
-            assert_eq!(a.to_bits(), (b + c).to_bits(), "merge at {k}");
+            assert!(same_result(*a, b + c), "merge at {k}: {b} + {c} gave {a}");
         }
     }
 }

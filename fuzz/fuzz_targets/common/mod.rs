@@ -526,6 +526,13 @@ fn same<T: F>(a: &[T], b: &[T]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.bits() == y.bits())
 }
 
+/// The same result of an f64 operation: equal bits, or both NaN. Rust does not fix the
+/// payload of a NaN result (an add of two NaNs may return either operand's), so a
+/// sum computed here and one computed by the library may differ in NaN bits only.
+pub fn same_result(a: f64, b: f64) -> bool {
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+}
+
 pub fn finite<T: F>(v: &[T]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
