@@ -24,12 +24,14 @@
 //! included), which the caller supplies ([`Fallback`]). Ordinary directions pay for the
 //! standard tile and one test per chunk.
 //!
-//! **Tile.** Bands are computed into a stack tile of [`TILE_CAP`] lane vectors in ACN order;
-//! when the next band does not fit, the finished bands are written out and the two bands the
-//! recurrence still needs move to the front (for `lmax <= 18` a tile holds every band and is
-//! written once). Writing a tile out is [`Lane::transpose`].
+//! **Tile.** Bands are computed into a stack tile of [`TILE_CAP`] lane vectors. When every
+//! band fits (`(lmax+1)^2 <= TILE_CAP`, `lmax <= 18`), they lie in ACN order and are written
+//! out once. Beyond, the tile is a ring of three band slots: band `l` goes to slot `l mod 3`,
+//! where it overwrites band `l - 3`, and is written out as soon as it is complete, so no band
+//! is ever moved (the recurrence reads bands `l - 1` and `l - 2` where they are). Writing
+//! out is [`Lane::transpose`].
 //!
-//! Stack: one [`Tile`], `TILE_CAP + 4 (POLAR_LMAX + 1)` = 644 lane vectors (20.1 KiB for
+//! Stack: one [`Tile`], `TILE_CAP + 4 (POLAR_LMAX + 1)` = 647 lane vectors (20.2 KiB for
 //! eight `f32` or four `f64` lanes), held by the caller across tiles.
 //!
 //! **Debug builds.** The kernels are forced inline only when debug assertions are off: an
@@ -62,15 +64,21 @@ pub const POLAR_LMAX: usize = crate::legendre::polar::POLAR_LMAX;
 /// Polar column states in a full [`Tile`]: two per column `m <= POLAR_LMAX`.
 pub const TILE_COLS: usize = 2 * (POLAR_LMAX + 1);
 
+// The ring holds three bands of the largest band limit.
+const _: () = assert!(TILE_CAP >= 3 * SLOT && SLOT > 2 * TILE_LMAX);
+
 // The standard form reads its coefficients from the table only.
 const _: () = assert!(
     TILE_LMAX <= crate::legendre::recurrence::TABLE_LMAX,
     "the tiles read the coefficient table"
 );
 
-/// Lane vectors in a tile: bands `l - 2`, `l - 1` and `l` for every `l <= TILE_LMAX`
-/// (`6 l - 3` values) fit.
-pub const TILE_CAP: usize = 6 * TILE_LMAX;
+/// Lane vectors in a band slot of the ring: the `2 l + 1` values of any band `l <= TILE_LMAX`.
+const SLOT: usize = 2 * TILE_LMAX + 1;
+
+/// Lane vectors in a tile: three band slots, the ring of the band limits whose bands do not
+/// all fit.
+pub const TILE_CAP: usize = 3 * SLOT;
 
 /// Band limits up to which a tile's bands are written out one by one in the source, so that
 /// a constant `lmax` unrolls completely (the compiler does not unroll a loop body this
@@ -130,11 +138,11 @@ pub enum Form {
     Polar,
 }
 
-/// Where a tile stands: `base` is the k of `v[0]`, `done` the first k not yet written out,
-/// `(c, s)` the last sectoral pair, `u` and `flip` the polar form's `1 - |z|` and parity signs.
+/// Where a tile stands: `ring` whether bands go to the ring's slots (else they lie in ACN
+/// order from `v[0]`), `(c, s)` the last sectoral pair, `u` and `flip` the polar form's
+/// `1 - |z|` and parity signs.
 struct State<V> {
-    base: usize,
-    done: usize,
+    ring: bool,
     c: V,
     s: V,
     u: V,
@@ -256,8 +264,8 @@ pub fn tile_rows<T: Real, V: Lane<T>, K: Sink<T, V>, const CAP: usize, const COL
     }
     let [x, y, z] = *dir;
     let mut st = State {
-        base: 0,
-        done: 0,
+        // Every tile that serves `lmax` either holds all its bands or has the ring's slots.
+        ring: n > CAP,
         c: V::splat(T::SQRT_2 * T::Y00),
         s: V::splat(T::ZERO),
         u: V::splat(T::ZERO),
@@ -293,7 +301,21 @@ pub fn tile_rows<T: Real, V: Lane<T>, K: Sink<T, V>, const CAP: usize, const COL
             polar_step(polar_coefficients::<T>(1, 0), true, st.u, st.flip, g0, d0)
         }
     };
-    if let Some([t0, t1, t2, t3]) = tile.v.first_chunk_mut::<4>() {
+    if st.ring {
+        // Band 0 in slot 0 and band 1 in slot 1, each written out at once.
+        if let Some([t0]) = tile.v.first_chunk_mut::<1>() {
+            *t0 = y00;
+            sink.take(&[y00], 0..1);
+        }
+        if let Some([t1, t2, t3]) = tile
+            .v
+            .get_mut(SLOT..)
+            .and_then(|v| v.first_chunk_mut::<3>())
+        {
+            (*t1, *t2, *t3) = (st.s, zonal1, st.c);
+            sink.take(&[st.s, zonal1, st.c], 1..4);
+        }
+    } else if let Some([t0, t1, t2, t3]) = tile.v.first_chunk_mut::<4>() {
         *t0 = y00;
         *t1 = st.s;
         *t2 = zonal1;
@@ -316,9 +338,10 @@ pub fn tile_rows<T: Real, V: Lane<T>, K: Sink<T, V>, const CAP: usize, const COL
             band::<T, V, K, CAP, COLS>(l, form, dir, tile, &mut st, sink);
         }
     }
-    let (done, base) = (st.done, st.base);
-    if let Some(t) = tile.v.get(done - base..n - base) {
-        sink.take(t, done..n);
+    if !st.ring {
+        if let Some(t) = tile.v.get(..n) {
+            sink.take(t, 0..n);
+        }
     }
 }
 
@@ -341,8 +364,8 @@ fn seed_column<T: Real, V: Lane<T>, const CAP: usize, const COLS: usize>(
     }
 }
 
-/// Band `l >= 2` of a tile: room made in the tile if needed, then the band, then its
-/// sectoral pair (and, in polar form, the new column's state).
+/// Band `l >= 2` of a tile: the band, then its sectoral pair (and, in polar form, the new
+/// column's state); in the ring, the band is then written out.
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn band<T: Real, V: Lane<T>, K: Sink<T, V>, const CAP: usize, const COLS: usize>(
     l: usize,
@@ -353,22 +376,16 @@ fn band<T: Real, V: Lane<T>, K: Sink<T, V>, const CAP: usize, const COLS: usize>
     sink: &mut K,
 ) {
     let start = l * l;
-    if start + 2 * l + 1 - st.base > CAP {
-        if let Some(t) = tile.v.get(st.done - st.base..start - st.base) {
-            sink.take(t, st.done..start);
-        }
-        // Bands l - 2 and l - 1 stay: they move to the front.
-        let keep = (l - 2) * (l - 2);
-        let (from, to) = (keep - st.base, start - st.base);
-        if from <= to && to <= CAP {
-            tile.v.copy_within(from..to, 0);
-        }
-        st.base = keep;
-        st.done = start;
-    }
-    let base = st.base;
     // Checked forms throughout: the C ABI's exports must not contain a panic path.
-    let Some((lo, hi)) = tile.v.split_at_mut_checked(start - base) else {
+    let Some((hi, b1, b2)) = (if st.ring {
+        ring_slots(&mut tile.v, l)
+    } else {
+        // Bands l - 2 and l - 1 lie just below band l.
+        tile.v.split_at_mut_checked(start).and_then(|(lo, hi)| {
+            let (lo, b1) = lo.split_at_checked((l - 1) * (l - 1))?;
+            Some((hi, b1, lo.get((l - 2) * (l - 2)..)?))
+        })
+    }) else {
         return;
     };
     let Some(hi) = hi.get_mut(..2 * l + 1) else {
@@ -376,8 +393,7 @@ fn band<T: Real, V: Lane<T>, K: Sink<T, V>, const CAP: usize, const COLS: usize>
     };
     let [x, y, z] = *dir;
     match form {
-        // Bands l - 1 and l - 2, centred (m = 0) at l^2 - l and (l-1)^2 - (l-1).
-        Form::Standard => band_standard(l, lo, hi, l * l - l - base, start + 2 - 3 * l - base, z),
+        Form::Standard => band_standard(l, b1, b2, hi, z),
         Form::Polar => band_polar(l, hi, st.u, st.flip, &mut tile.g, &mut tile.d),
     }
     let (c, s) = sectoral_step::<T, V>(l, st.c, st.s, x, y);
@@ -388,9 +404,26 @@ fn band<T: Real, V: Lane<T>, K: Sink<T, V>, const CAP: usize, const COLS: usize>
     if let Some(h) = hi.first_mut() {
         *h = s;
     }
+    if st.ring {
+        sink.take(hi, start..start + 2 * l + 1);
+    }
     if form == Form::Polar {
         seed_column(tile, l, c, s);
     }
+}
+
+/// The ring's slots for band `l >= 2`: its own (`l mod 3`, to be written) and those of bands
+/// `l - 1` and `l - 2` (read), each [`SLOT`] long; `None` when the tile has no ring.
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn ring_slots<V>(v: &mut [V], l: usize) -> Option<(&mut [V], &[V], &[V])> {
+    let (s0, rest) = v.split_at_mut_checked(SLOT)?;
+    let (s1, rest) = rest.split_at_mut_checked(SLOT)?;
+    let s2 = rest.get_mut(..SLOT)?;
+    Some(match l % 3 {
+        0 => (s0, s2, s1),
+        1 => (s1, s0, s2),
+        _ => (s2, s1, s0),
+    })
 }
 
 /// `(Y_{l,l}, Y_{l,-l})` from `(Y_{l-1,l-1}, Y_{l-1,-(l-1)})` as `real_basis_with` forms it.
@@ -401,19 +434,12 @@ fn sectoral_step<T: Real, V: Lane<T>>(l: usize, c: V, s: V, x: V, y: V) -> (V, V
 }
 
 /// Band `l >= 2` in standard form into `hi` (`2l + 1` values, `hi[l + m] = Y_{l,m}`),
-/// except the sectoral pair at both ends, from bands `l - 1` and `l - 2` centred at `p1`
-/// and `p2` in `lo`.
+/// except the sectoral pair at both ends, from bands `l - 1` and `l - 2` at the fronts of
+/// `b1` and `b2`.
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn band_standard<T: Real, V: Lane<T>>(
-    l: usize,
-    lo: &[V],
-    hi: &mut [V],
-    p1: usize,
-    p2: usize,
-    z: V,
-) {
+fn band_standard<T: Real, V: Lane<T>>(l: usize, b1: &[V], b2: &[V], hi: &mut [V], z: V) {
     // Band l - 1 as a1[l - 1 + m], band l - 2 as a2[l - 2 + m].
-    let (Some(a1), Some(a2)) = (lo.get(p1 + 1 - l..p1 + l), lo.get(p2 + 2 - l..p2 + l - 1)) else {
+    let (Some(a1), Some(a2)) = (b1.get(..2 * l - 1), b2.get(..2 * l - 3)) else {
         return;
     };
     let Some((hs, hc)) = hi.split_at_mut_checked(l) else {
