@@ -410,3 +410,49 @@ fn irradiance_batch_is_the_lambert_weighted_basis_sum() {
         case::<f32>(&mut rng, lmax, 2e-6);
     }
 }
+
+// Near a pole an f32 normal's smallest basis values would leave f32's range: the batch
+// sums those normals in f64 lanes, and one normal in a one-lane f64 tile, so the two give
+// the same bits there, as everywhere else the tiles serve.
+#[test]
+fn f32_irradiance_near_the_poles_is_the_same_in_a_batch_and_alone() {
+    use spharm::internal::kernels::tile::pole_threshold;
+    let mut rng = Rng::new(72);
+    for lmax in [8, 11, 19, 20, 33, 64] {
+        let n = (lmax + 1) * (lmax + 1);
+        let light: Vec<f32> = (0..n).map(|_| rng.range(-1.0, 1.0) as f32).collect();
+        // Unit normals with x^2 + y^2 from 1e-18 to 0.2, either hemisphere, and a few
+        // ordinary ones between them (a chunk of lanes mixes both).
+        let normals: Vec<[f32; 3]> = (0..203)
+            .map(|i| {
+                let u = rng.unit();
+                let rho = if i % 4 == 3 {
+                    0.9
+                } else {
+                    10f64.powf(rng.range(-9.0, -0.35))
+                };
+                let r = (u[0] * u[0] + u[1] * u[1]).sqrt().max(1e-300);
+                let z = (1.0 - rho * rho).sqrt() * if i % 2 == 0 { 1.0 } else { -1.0 };
+                [(u[0] / r * rho) as f32, (u[1] / r * rho) as f32, z as f32]
+            })
+            .collect();
+        let mut out = vec![0.0f32; normals.len()];
+        spharm::irradiance::eval_batch(lmax, &light, &normals, &mut out).unwrap();
+        let mut tested = 0;
+        for (i, &d) in normals.iter().enumerate() {
+            let near = d[0] * d[0] + d[1] * d[1] < pole_threshold::<f32>(lmax);
+            if !near {
+                continue;
+            }
+            tested += 1;
+            let one = spharm::irradiance(lmax, &light, d).unwrap();
+            assert_eq!(
+                out[i].to_bits(),
+                one.to_bits(),
+                "lmax {lmax} normal {i} {d:?}: batch {} alone {one}",
+                out[i]
+            );
+        }
+        assert!(tested > 20, "lmax {lmax}: {tested} normals near a pole");
+    }
+}

@@ -131,6 +131,10 @@ pub(super) fn check_finite<T: Real>(v: &[T]) -> Result<(), Error> {
 /// No buffer is needed: the basis is consumed as the recurrence produces it.
 /// Cost: one basis evaluation of order `lmax` plus `(lmax+1)^2` multiply-adds.
 ///
+/// In f32, close to a pole (`x^2 + y^2` of the unit normal below about `2^(-200/(lmax+2))`,
+/// where the smallest basis values would leave f32's range), the sum is formed in f64 from
+/// the f32 unit normal and rounded once; [`eval_batch`] does the same there.
+///
 /// # Errors
 /// [`Error::LmaxTooLarge`], [`Error::BufferTooSmall`] when `light` is shorter than
 /// `(lmax+1)^2`, [`Error::NonFinite`] for a non-finite coefficient or normal,
@@ -158,7 +162,10 @@ pub fn eval<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> Result<T, Erro
 /// The irradiance at a unit normal for `lmax = contributing_lmax(..)`: the closed form for
 /// `lmax <= 2`, on [`TILED`] targets the one-lane tile of `kernels::tile` with the Lambert
 /// factors applied as the bands arrive (`(A_hat_l L_k) Y_k`, odd `l >= 3` skipped), else,
-/// and near the poles, the recurrence summed as it is produced.
+/// and near the poles, the recurrence summed as it is produced. An f32 normal closer to a
+/// pole than the f32 tiles go ([`tile::pole_threshold`]) takes a one-lane f64 tile at the
+/// same unit direction, its sum rounded once (the batch's [`tile::irradiance_near`] gives
+/// the same bits), where f64's threshold allows.
 #[inline(never)]
 fn one_normal<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> T {
     if lmax <= 2 {
@@ -201,6 +208,18 @@ fn one_normal<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> T {
                 };
             }
             exact!(3 4 5 6 7 8 9 10);
+        }
+        // f32 near a pole: the smallest values would leave f32's range, not f64's.
+        let w = normal.map(T::to_f64);
+        let polar_tiles = Tile::<Simd<f64, 1>>::serves_form(lmax, Form::Polar);
+        if core::mem::size_of::<T>() == 4 && rho2 < tile::pole_threshold::<T>(lmax) {
+            if let Some(form) = tile::wide_form(lmax, w, polar_tiles) {
+                let a = lambert_bands::<f64>(lmax);
+                let mut t = Tile::<Simd<f64, 1>>::new(Simd([0.0]));
+                let mut dot = Dot::<f64, Simd<f64, 1>, T>::new(light, &a);
+                tile::tile_rows(lmax, form, &w.map(|c| Simd([c])), &mut t, &mut dot);
+                return T::from_f64(dot.sum().0[0]);
+            }
         }
     }
     recurrence_sum(lmax, light, normal)
@@ -331,7 +350,8 @@ pub(crate) fn bands_needed<T: Real>(
 /// by the closed form of the basis batch, for `3 <= lmax <= 64` (on x86-64 and aarch64) by
 /// its lane kernels, which skip the odd bands `l >= 3`. The sums run in another order than
 /// [`eval`]'s, so the two agree to rounding, not bit for bit: within `1e-14` (f64) and
-/// `2e-6` (f32) of `sum |A_hat_l L_{l,m} Y_{l,m}(n)|`.
+/// `2e-6` (f32) of `sum |A_hat_l L_{l,m} Y_{l,m}(n)|`. f32 normals close to a pole are
+/// summed in f64 lanes, as [`eval`] sums them.
 ///
 /// # Errors
 /// As [`eval`], plus [`Error::BufferTooSmall`] when `out` is shorter than `normals`;
@@ -512,7 +532,10 @@ fn batch_l2<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>, const N: usiz
 /// [`eval_batch`] through the lane kernels for `3 <= lmax <= TILE_LMAX` (`lmax` the
 /// contributing band limit, the light checked): the Lambert factors tabulated per band once,
 /// then [`tile::irradiance`] with a tile per band limit (unrolled up to
-/// [`tile::SMALL_LMAX`]), which applies them to the coefficients as the bands arrive.
+/// [`tile::SMALL_LMAX`]), which applies them to the coefficients as the bands arrive. For
+/// f32, the normals closer to a pole than its tiles go are then summed in f64 tiles
+/// ([`tile::irradiance_near`]), as [`eval`] sums them; the two tiles' scopes do not
+/// overlap, so their stack need not add up.
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn batch_tiles<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
     lmax: usize,
@@ -532,21 +555,29 @@ fn batch_tiles<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
         };
         recurrence_sum(lmax, light, u)
     };
+    let wide = core::mem::size_of::<T>() == 4;
     macro_rules! small {
         ($($l:literal)*) => {
             match lmax {
                 $($l => {
                     let mut t = SmallTile::<V>::new(V::splat(T::ZERO));
-                    tile::irradiance::<T, V, S, _, _>($l, light, &a, normals, out, &mut t, &mut one);
+                    tile::irradiance::<T, V, S, _, _>($l, light, &a, normals, out, &mut t, &mut one, wide)
                 })*
                 _ => {
                     let mut t = Tile::<V>::new(V::splat(T::ZERO));
-                    tile::irradiance::<T, V, S, _, _>(lmax, light, &a, normals, out, &mut t, &mut one);
+                    tile::irradiance::<T, V, S, _, _>(lmax, light, &a, normals, out, &mut t, &mut one, wide)
                 }
             }
         };
     }
-    small!(3 4 5 6 7 8 9 10);
+    let deferred = small!(3 4 5 6 7 8 9 10);
+    if deferred > 0 {
+        let a = lambert_bands::<f64>(lmax);
+        let mut t = Tile::<Simd<f64, 4>>::new(Simd([0.0; 4]));
+        tile::irradiance_near::<T, V, Simd<f64, 4>, S, { tile::TILE_CAP }, { tile::TILE_COLS }>(
+            lmax, light, &a, normals, out, &mut t, &mut one,
+        );
+    }
 }
 
 /// The radiance leaving a Lambertian surface of `albedo` under irradiance `irradiance`:

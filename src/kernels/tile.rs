@@ -21,7 +21,8 @@
 //! tile's lanes need not be neighbours: each lane writes its own row) up to
 //! [`POLAR_LMAX`], directions closer to a pole than [`pole_threshold`], of extreme length,
 //! or with `|z| > POLE_X` above `POLAR_LMAX` through the one-direction path (extended range
-//! included), which the caller supplies ([`Fallback`]). Ordinary directions pay for the
+//! included), which the caller supplies ([`Fallback`]); f32 irradiance sums the directions
+//! near a pole in f64 tiles instead ([`irradiance_near`]). Ordinary directions pay for the
 //! standard tile and one test per chunk.
 //!
 //! **Tile.** Bands are computed into a stack tile of [`TILE_CAP`] lane vectors. When every
@@ -178,20 +179,22 @@ impl<T: Real, V: Lane<T>, S: Slot<T>> Sink<T, V> for Rows<'_, '_, S> {
 /// zero for odd `l >= 3`, so those bands are not visited), in four partial sums (`k mod 4`)
 /// so that the additions do not wait on each other. The weights are formed as the bands
 /// arrive: a folded copy of `c` would take `(lmax+1)^2` values of stack. `c` and `a` must
-/// cover every `k` and `l` handed over (missing ones count as zero).
-pub struct Dot<'w, T, V> {
+/// cover every `k` and `l` handed over (missing ones count as zero). The coefficients may
+/// be of a narrower type `C` than the sums (f32 light summed in f64), each converted
+/// exactly.
+pub struct Dot<'w, T, V, C = T> {
     /// The coefficients `c_k`, ACN order.
-    pub c: &'w [T],
+    pub c: &'w [C],
     /// The factor `a_l` of each band.
     pub a: &'w [T],
     /// The partial sums.
     pub acc: [V; 4],
 }
 
-impl<'w, T: Real, V: Lane<T>> Dot<'w, T, V> {
+impl<'w, T: Real, V: Lane<T>, C: Real> Dot<'w, T, V, C> {
     /// Zero sums over the coefficients `c` and band factors `a`.
     #[cfg_attr(not(debug_assertions), inline(always))]
-    pub fn new(c: &'w [T], a: &'w [T]) -> Self {
+    pub fn new(c: &'w [C], a: &'w [T]) -> Self {
         Self {
             c,
             a,
@@ -207,7 +210,7 @@ impl<'w, T: Real, V: Lane<T>> Dot<'w, T, V> {
     }
 }
 
-impl<T: Real, V: Lane<T>> Sink<T, V> for Dot<'_, T, V> {
+impl<T: Real, V: Lane<T>, C: Real> Sink<T, V> for Dot<'_, T, V, C> {
     #[cfg_attr(not(debug_assertions), inline(always))]
     fn take(&mut self, tile: &[V], ks: core::ops::Range<usize>) {
         // Band by band (`ks` is a run of whole bands).
@@ -229,20 +232,27 @@ impl<T: Real, V: Lane<T>> Sink<T, V> for Dot<'_, T, V> {
                     while let (Some((&[t0, t1, t2, t3], tr)), Some((&[w0, w1, w2, w3], wr))) =
                         (t.split_first_chunk::<4>(), w.split_first_chunk::<4>())
                     {
-                        *a0 = *a0 + V::splat(a * w0) * t0;
-                        *a1 = *a1 + V::splat(a * w1) * t1;
-                        *a2 = *a2 + V::splat(a * w2) * t2;
-                        *a3 = *a3 + V::splat(a * w3) * t3;
+                        *a0 = *a0 + V::splat(a * exact::<C, T>(w0)) * t0;
+                        *a1 = *a1 + V::splat(a * exact::<C, T>(w1)) * t1;
+                        *a2 = *a2 + V::splat(a * exact::<C, T>(w2)) * t2;
+                        *a3 = *a3 + V::splat(a * exact::<C, T>(w3)) * t3;
                         (t, w) = (tr, wr);
                     }
                     for (s, (&t, &w)) in [a0, a1, a2].into_iter().zip(t.iter().zip(w)) {
-                        *s = *s + V::splat(a * w) * t;
+                        *s = *s + V::splat(a * exact::<C, T>(w)) * t;
                     }
                 }
             }
             l += 1;
         }
     }
+}
+
+/// `c` in `T`, for `T` at least as wide as `C` (exact; the identity when they are one
+/// type, which the compiler folds away).
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn exact<C: Real, T: Real>(c: C) -> T {
+    T::from_f64(c.to_f64())
 }
 
 /// The basis for bands `0..=lmax` (`1 <= lmax <= TILE_LMAX`) at the unit directions
@@ -727,10 +737,12 @@ impl<T: Real, V: Lane<T>> Chunk<T, V> {
             v.store(u);
         }
         let raw = self.raw;
-        let unit = (self.near | if polar { 0 } else { self.polar }) & !raw;
+        let near = self.near & !raw;
+        let unit = (if polar { 0 } else { self.polar }) & !raw & !near;
         Routes {
-            bits: raw | unit | self.polar,
+            bits: raw | near | unit | self.polar,
             raw,
+            near,
             unit,
             u,
         }
@@ -758,10 +770,12 @@ fn normalize_chunk<T: Real, V: Lane<T>>(chunk: &[[T; 3]], thresh: T) -> Chunk<T,
 }
 
 /// How one lane of a chunk that needs another route goes: the one-direction path at the
-/// direction as given (extreme length) or at the unit direction (near a pole), or the
-/// polar tile.
+/// direction as given (extreme length), at the unit direction closer to a pole than the
+/// threshold (`Near`) or beyond `POLE_X` when no polar tile serves (`Unit`), or the polar
+/// tile.
 enum Route<T> {
     Raw,
+    Near([T; 3]),
     Unit([T; 3]),
     Polar([T; 3]),
 }
@@ -770,6 +784,7 @@ enum Route<T> {
 struct Routes<T> {
     bits: u32,
     raw: u32,
+    near: u32,
     unit: u32,
     /// The unit directions' components, lane by lane.
     u: [[T; MAX_W]; 3],
@@ -794,6 +809,8 @@ impl<T: Real> Iterator for Routes<T> {
         ];
         let route = if self.raw & bit != 0 {
             Route::Raw
+        } else if self.near & bit != 0 {
+            Route::Near(u)
         } else if self.unit & bit != 0 {
             Route::Unit(u)
         } else {
@@ -856,7 +873,7 @@ pub fn eval_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
             match route {
                 // Extreme length: the one-direction path, with its rescaling.
                 Route::Raw => fallback.row(lmax, *d, false, row),
-                Route::Unit(u) => fallback.row(lmax, u, true, row),
+                Route::Near(u) | Route::Unit(u) => fallback.row(lmax, u, true, row),
                 Route::Polar(u) => {
                     if polar.push(u, row, V::W) {
                         run_rows(&mut polar, lmax, tile);
@@ -874,6 +891,10 @@ pub fn eval_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
 /// written), with the routes of [`eval_rows`]; `one(n, unit)` is the one-direction path
 /// for the normals no tile takes (`n` as given, or its unit direction). Every normal must
 /// be valid. The basis values are `eval`'s; the sums run in four partial sums per lane.
+///
+/// With `defer_near`, the normals closer to a pole than [`pole_threshold`] are not written
+/// (that is left to [`irradiance_near`]); returns how many there were.
+#[allow(clippy::too_many_arguments)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize>(
     lmax: usize,
@@ -883,9 +904,11 @@ pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS:
     out: &mut [S],
     tile: &mut Tile<V, CAP, COLS>,
     one: &mut impl FnMut([T; 3], bool) -> T,
-) {
+    defer_near: bool,
+) -> usize {
+    let mut deferred = 0;
     if !(1..=TILE_LMAX).contains(&lmax) || V::W > MAX_W || !Tile::<V, CAP, COLS>::serves(lmax) {
-        return;
+        return deferred;
     }
     let thresh = pole_threshold::<T>(lmax);
     let polar_tiles = Tile::<V, CAP, COLS>::serves_form(lmax, Form::Polar);
@@ -894,7 +917,7 @@ pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS:
     let mut dsts = out.chunks_mut(V::W.max(1));
     for chunk in normals.chunks(V::W.max(1)) {
         let Some(dst) = dsts.next() else {
-            return;
+            return deferred;
         };
         let c = normalize_chunk::<T, V>(chunk, thresh);
         let mut dot = Dot::<T, V>::new(light, a);
@@ -918,24 +941,123 @@ pub fn irradiance<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS:
             };
             match route {
                 Route::Raw => d.set(one(*n, false)),
-                Route::Unit(u) => d.set(one(u, true)),
+                Route::Near(_) if defer_near => deferred += 1,
+                Route::Near(u) | Route::Unit(u) => d.set(one(u, true)),
                 Route::Polar(u) => {
                     if polar.push(u, Some(d), V::W) {
-                        run_dot(&mut polar, lmax, light, a, tile);
+                        run_dot(&mut polar, Form::Polar, lmax, light, a, tile);
                     }
                 }
             }
         }
     }
-    run_dot(&mut polar, lmax, light, a, tile);
+    run_dot(&mut polar, Form::Polar, lmax, light, a, tile);
+    deferred
 }
 
-/// Runs the polar queue of irradiance destinations through a tile.
+/// The normals [`irradiance`] defers (closer to a pole than [`pole_threshold`] in `T`,
+/// chunked and normalized as there, in lanes `V`), summed in f64 tiles of lanes `W` from
+/// their unit directions in `T` and rounded once to `T`: their smallest values would leave
+/// `T`'s range, not f64's (f32 normals). `one` takes those closer to a pole than the f64
+/// threshold too. Band factors `a` in f64; arguments otherwise as for [`irradiance`]. The
+/// sums are those of a one-lane f64 tile at the same unit direction, bit for bit.
+#[allow(clippy::too_many_arguments)]
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn run_dot<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize>(
-    q: &mut Queue<T, Option<&mut S>>,
+pub fn irradiance_near<
+    T: Real,
+    V: Lane<T>,
+    W: Lane<f64>,
+    S: Slot<T>,
+    const CAP: usize,
+    const COLS: usize,
+>(
     lmax: usize,
-    c: &[T],
+    light: &[T],
+    a: &[f64],
+    normals: &[[T; 3]],
+    out: &mut [S],
+    tile: &mut Tile<W, CAP, COLS>,
+    one: &mut impl FnMut([T; 3], bool) -> T,
+) {
+    if !(1..=TILE_LMAX).contains(&lmax)
+        || V::W > MAX_W
+        || W::W > MAX_W
+        || !Tile::<W, CAP, COLS>::serves(lmax)
+    {
+        return;
+    }
+    let thresh = pole_threshold::<T>(lmax);
+    let polar_tiles = Tile::<W, CAP, COLS>::serves_form(lmax, Form::Polar);
+    // Standard and polar form.
+    let mut queues = [
+        Queue::<f64, Option<&mut S>>::new(),
+        Queue::<f64, Option<&mut S>>::new(),
+    ];
+    let mut dsts = out.chunks_mut(V::W.max(1));
+    for chunk in normals.chunks(V::W.max(1)) {
+        let Some(dst) = dsts.next() else {
+            break;
+        };
+        let c = normalize_chunk::<T, V>(chunk, thresh);
+        if c.near & !c.raw == 0 {
+            continue;
+        }
+        let mut cells: [Option<&mut S>; MAX_W] = Default::default();
+        for (c, d) in cells.iter_mut().zip(dst.iter_mut()) {
+            *c = Some(d);
+        }
+        for (i, route) in c.routes(polar_tiles) {
+            let (Route::Near(u), Some(d)) = (route, cells.get_mut(i).and_then(Option::take)) else {
+                continue;
+            };
+            let w = u.map(T::to_f64);
+            match wide_form(lmax, w, polar_tiles) {
+                None => d.set(one(u, true)),
+                Some(form) => {
+                    let q = &mut queues[(form == Form::Polar) as usize];
+                    if q.push(w, Some(d), W::W) {
+                        run_dot(q, form, lmax, light, a, tile);
+                    }
+                }
+            }
+        }
+    }
+    let [standard, polar] = &mut queues;
+    run_dot(standard, Form::Standard, lmax, light, a, tile);
+    run_dot(polar, Form::Polar, lmax, light, a, tile);
+}
+
+/// The form of the f64 tile that takes the unit direction `w` at band limit `lmax`, or
+/// `None` when none does (closer to a pole than the f64 threshold, or beyond `POLE_X` with
+/// no polar tiles).
+#[must_use]
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub fn wide_form(lmax: usize, w: [f64; 3], polar_tiles: bool) -> Option<Form> {
+    let form = if w[2].abs() > <f64 as crate::real::internals::Internals>::POLE_X {
+        Form::Polar
+    } else {
+        Form::Standard
+    };
+    let near = w[0] * w[0] + w[1] * w[1] < pole_threshold::<f64>(lmax);
+    (!near && (form == Form::Standard || polar_tiles)).then_some(form)
+}
+
+/// Runs a queue of irradiance destinations through a tile of `form`, the sums (in `T`)
+/// rounded to the destinations' type `U`.
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn run_dot<
+    T: Real,
+    V: Lane<T>,
+    U: Real,
+    S: Slot<U>,
+    C: Real,
+    const CAP: usize,
+    const COLS: usize,
+>(
+    q: &mut Queue<T, Option<&mut S>>,
+    form: Form,
+    lmax: usize,
+    c: &[C],
     a: &[T],
     tile: &mut Tile<V, CAP, COLS>,
 ) {
@@ -943,15 +1065,21 @@ fn run_dot<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: usize>
         return;
     }
     let (dir, dests, count) = q.take::<V>();
-    let mut dot = Dot::<T, V>::new(c, a);
-    tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Polar, &dir, tile, &mut dot);
+    let mut dot = Dot::<T, V, C>::new(c, a);
+    tile_rows::<T, V, _, CAP, COLS>(lmax, form, &dir, tile, &mut dot);
     let mut e = [T::ZERO; MAX_W];
     dot.sum().store(&mut e);
     for (d, &e) in dests.into_iter().zip(&e).take(count) {
         if let Some(d) = d {
-            d.set(e);
+            d.set(exact_or_rounded::<T, U>(e));
         }
     }
+}
+
+/// `e` in `U`: the identity when they are one type, else rounded once.
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn exact_or_rounded<T: Real, U: Real>(e: T) -> U {
+    U::from_f64(e.to_f64())
 }
 
 /// The one-direction path for the rows a tile does not serve, supplied by the caller
