@@ -383,8 +383,12 @@ int32_t spharm_eval_l2_soa_f32(const float *x,
  * (dir . grad = 0) and scales as 1/|dir|; it is exact and finite at the poles. Returns
  * SPHARM_ERR_ZERO_VECTOR for a zero dir, SPHARM_ERR_NON_FINITE for NaN/Inf components,
  * SPHARM_ERR_BUFFER_TOO_SMALL when out_len < n or grad_len < 3n, SPHARM_ERR_LMAX_TOO_LARGE
- * for lmax > 65535, SPHARM_ERR_NULL_POINTER / SPHARM_ERR_MISALIGNED for bad pointers. On any
- * error nothing is written. out and grad are write-only (may be uninitialized).
+ * for lmax > 65535, SPHARM_ERR_OVERFLOW when dir is so short that a gradient could exceed
+ * the type's range (16 sqrt(lmax(lmax+1)(2lmax+1)/(4 pi)) / max|dir_i| above half of
+ * DBL_MAX or FLT_MAX: at lmax 9, max|dir_i| below about 2e-306 in double, 1e-36 in float),
+ * SPHARM_ERR_NULL_POINTER /
+ * SPHARM_ERR_MISALIGNED for bad pointers. On any error nothing is written. out and grad
+ * are write-only (may be uninitialized).
  * Accuracy: 1e-14 of the gradient norm sqrt(l(l+1)(2l+1)/(4 pi)) / |dir| up to l = 64.
  *
  * # Safety

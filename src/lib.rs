@@ -118,7 +118,7 @@ pub mod guide {
 /// stable API.
 #[doc(hidden)]
 pub mod internal {
-    pub use crate::basis::gradient::solid_in_range;
+    pub use crate::basis::gradient::{gradient_in_range, solid_in_range};
     pub use crate::basis::{OneDirection, unit_into};
     pub use crate::coeffs::{add_fits, lerp_fits};
     pub use crate::irradiance::convolve::zonal_coeffs_into;

@@ -703,6 +703,23 @@ fn spherical_const<T: Real, const N: usize>(u: [T; 3], s: Scale<T>) -> ([T; N], 
     (y, g)
 }
 
+/// [`Error::Overflow`] unless every gradient component of [`eval_gradient`] at `dir` (finite,
+/// non-zero) is surely finite. Each is at most `sqrt(l(l+1)(2l+1)/(4 pi)) / |dir|` up to
+/// rounding, and `|dir| >= max |dir_i|`, so `16 sqrt(L(L+1)(2L+1)/(4 pi)) / max |dir_i|`
+/// within half the type's range is enough (`L = lmax`). The C ABI's rule (finite in, finite
+/// out or an error); [`eval_gradient`] itself returns the infinities.
+#[doc(hidden)]
+pub fn gradient_in_range<T: Real>(lmax: usize, dir: [T; 3]) -> Result<(), Error> {
+    let big = dir[0].abs().max(dir[1].abs()).max(dir[2].abs()).to_f64();
+    let l = lmax as f64;
+    let g = libm::sqrt(l * (l + 1.0) * (2.0 * l + 1.0) / (4.0 * core::f64::consts::PI));
+    if big > 0.0 && crate::range::fits::<T>(16.0 * g / big) {
+        Ok(())
+    } else {
+        Err(Error::Overflow)
+    }
+}
+
 // ---------------------------------------------------------------------------------------
 // Public: the solid form
 // ---------------------------------------------------------------------------------------

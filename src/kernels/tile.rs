@@ -48,7 +48,7 @@ use super::l2::Slot;
 use super::lane::{Lane, MAX_W};
 
 /// Whether this target runs the lane kernels of `kernels::tile` (hosts with SIMD units and
-/// ample stack: a batch holds a 20.1 KiB tile, one direction up to 5 KiB). Elsewhere
+/// ample stack: a batch holds a 20.2 KiB tile, one direction up to 8 KiB). Elsewhere
 /// (microcontrollers) every band limit above 2 takes the compact recurrence, which needs
 /// neither the stack nor the code of the unrolled kernels.
 pub const TILED: bool = cfg!(any(target_arch = "x86_64", target_arch = "aarch64"));

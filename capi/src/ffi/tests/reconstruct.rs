@@ -205,15 +205,38 @@ fn eval_gradient<T: Reconstruct>() {
         "eval_gradient zero",
         &call(1),
     );
+    // The gradient scales as 1/|dir|: beyond the type's range at a subnormal length (an
+    // overflow, nothing written), finite at a short normal one.
     let tiny = Arg::input(&[0.0; 3]).with(2, T::TINY);
-    let a = check(
+    check(
         &replaced(&args, 0, tiny),
-        SPHARM_OK,
+        SPHARM_ERR_OVERFLOW,
         "eval_gradient subnormal",
         &call(1),
     );
-    // The gradient scales as 1/|dir|: infinite here, never NaN.
-    assert!(a[2].data().iter().all(|g| !g.to_f64().is_nan()));
+    let short = T::from_f64(if core::mem::size_of::<T>() == 4 {
+        1e-30
+    } else {
+        1e-300
+    });
+    let a = check(
+        &replaced(&args, 0, Arg::input(&[0.0; 3]).with(2, short)),
+        SPHARM_OK,
+        "eval_gradient short",
+        &call(1),
+    );
+    assert!(finite(a[2].data()), "{:?}", a[2].data());
+    let b = check(
+        &[
+            Arg::input(&[0.0; 3]).with(2, short),
+            Arg::output(100),
+            Arg::output(300),
+        ],
+        SPHARM_OK,
+        "eval_gradient short, lmax 9",
+        &call(9),
+    );
+    assert!(finite(b[2].data()));
     let huge = Arg::input(&[0.0; 3]).with(0, T::MAX).with(2, T::MAX);
     let a = check(
         &replaced(&args, 0, huge),
