@@ -210,9 +210,9 @@ fn one_normal<T: Real>(lmax: usize, light: &[T], normal: [T; 3]) -> T {
             exact!(3 4 5 6 7 8 9 10);
         }
         // f32 near a pole: the smallest values would leave f32's range, not f64's.
-        let w = normal.map(T::to_f64);
-        let polar_tiles = Tile::<Simd<f64, 1>>::serves_form(lmax, Form::Polar);
         if core::mem::size_of::<T>() == 4 && rho2 < tile::pole_threshold::<T>(lmax) {
+            let w = normal.map(T::to_f64);
+            let polar_tiles = Tile::<Simd<f64, 1>>::serves_form(lmax, Form::Polar);
             if let Some(form) = tile::wide_form(lmax, w, polar_tiles) {
                 let a = lambert_bands::<f64>(lmax);
                 let mut t = Tile::<Simd<f64, 1>>::new(Simd([0.0]));

@@ -248,8 +248,8 @@ impl<T: Real, V: Lane<T>, C: Real> Sink<T, V> for Dot<'_, T, V, C> {
     }
 }
 
-/// `c` in `T`, for `T` at least as wide as `C` (exact; the identity when they are one
-/// type, which the compiler folds away).
+/// `c` in `T`: exact when `T` is at least as wide as `C` (the identity when they are one
+/// type, which the compiler folds away), else rounded once.
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn exact<C: Real, T: Real>(c: C) -> T {
     T::from_f64(c.to_f64())
@@ -1071,15 +1071,9 @@ fn run_dot<
     dot.sum().store(&mut e);
     for (d, &e) in dests.into_iter().zip(&e).take(count) {
         if let Some(d) = d {
-            d.set(exact_or_rounded::<T, U>(e));
+            d.set(exact::<T, U>(e));
         }
     }
-}
-
-/// `e` in `U`: the identity when they are one type, else rounded once.
-#[cfg_attr(not(debug_assertions), inline(always))]
-fn exact_or_rounded<T: Real, U: Real>(e: T) -> U {
-    U::from_f64(e.to_f64())
 }
 
 /// The one-direction path for the rows a tile does not serve, supplied by the caller
