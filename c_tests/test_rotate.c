@@ -152,10 +152,17 @@ static void in_place(void)
     static double big[BIG];
     for (int k = 0; k < BIG; k++) big[k] = SENTINEL;
     CHECK_INT(spharm_rotate_f64(16, r, big, big, BIG), SPHARM_ERR_OVERLAP);
-    CHECK_INT(spharm_rotate_z_f64(16, 0.5, big, big, BIG), SPHARM_ERR_OVERLAP);
     CHECK_MSG(untouched(big, BIG), "buffer written by a rejected in-place call");
     static double big_out[BIG];
     CHECK_INT(spharm_rotate_f64(16, r, big, big_out, BIG), SPHARM_OK); /* disjoint: fine */
+
+    /* rotate_z turns each (m, -m) pair in place: any size works in place. */
+    static double zin[BIG], zwant[BIG], zbuf[BIG];
+    for (int k = 0; k < BIG; k++) zin[k] = 0.01 * (k % 13) - 0.05;
+    CHECK_INT(spharm_rotate_z_f64(16, 0.5, zin, zwant, BIG), SPHARM_OK);
+    memcpy(zbuf, zin, sizeof zin);
+    CHECK_INT(spharm_rotate_z_f64(16, 0.5, zbuf, zbuf, BIG), SPHARM_OK);
+    CHECK(memcmp(zbuf, zwant, sizeof zwant) == 0);
 }
 
 /* A batch reads its inputs while it writes: an output over them is refused, not garbled. */

@@ -182,7 +182,7 @@ for opt in s 3; do
         [[ $flag == - ]] || stack[$name$opt]="$bytes $flag"
     done <"$out_dir/stack-$opt.tsv"
     python3 embedded/size-probes/stack.py "$out_dir/stack-$opt.elf" include/spharm.h \
-        --without=rem_pio2_large >"$out_dir/stack-$opt-no-large-reduction.tsv" 2>/dev/null
+        --frames >"$out_dir/stack-$opt-frames.tsv" 2>/dev/null
 done
 
 # Instructions per call.
@@ -353,16 +353,22 @@ over_512() { # opt [suffix] -> count of exports (ending in suffix) above 512 byt
         fi
     done
     echo
-    echo "Above 512 bytes at opt-level 3 even when libm's Payne-Hanek reduction"
-    echo "(\`rem_pio2_large\`, which sin/cos reach only above 2^28 pi/2 = 4.2e8 in f32 and"
-    echo "2^20 pi/2 = 1.6e6 in f64) is left out:"
+    if arm-none-eabi-nm "$out_dir/stack-s.elf" | grep -q rem_pio2_large; then
+        echo "libm's large-argument reduction (\`rem_pio2_large\`, a 768-byte frame) is linked."
+    else
+        echo "libm's large-argument reduction (\`rem_pio2_large\`) is not linked, even with every"
+        echo "export: angles are reduced by \`src/trig.rs\` within \`ANGLE_MAX\`."
+    fi
+    echo
+    echo "Above 512 bytes at opt-level 3:"
     awk -F'\t' '$2 > 512 { printf "%s`%s` %d", sep, $1, $2; sep = ", " } END { print "." }' \
-        "$out_dir/stack-3-no-large-reduction.tsv"
+        "$out_dir/stack-3.tsv"
     echo
     echo "($(sed 's/^# //' "$out_dir/stack-3.note"), at opt-level 3.) The deepest chains at"
-    echo "opt-level 3 (all of them: \`target/embedded/stack-3.tsv\`):"
+    echo "opt-level 3, each function's own frame after its name (all of them:"
+    echo "\`target/embedded/stack-3-frames.tsv\`):"
     echo
-    sort -t$'\t' -k2,2nr "$out_dir/stack-3.tsv" | awk 'NR <= 6' |
+    sort -t$'\t' -k2,2nr "$out_dir/stack-3-frames.tsv" | awk 'NR <= 6' |
         awk -F'\t' '{ printf "- `%s` %s: %s\n", $1, $2, $4 }'
     echo
     echo "**Stack against the goals** (opt-level s, worst over both precisions; these frames do"

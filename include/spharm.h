@@ -547,8 +547,9 @@ int32_t spharm_legendre_norm_f32(uint32_t l,
  * Overlap: re and im must not be the same double (SPHARM_ERR_OVERLAP).
  * Complex spherical harmonic Y_l^m(theta, phi) = sqrt((2l+1)/(4 pi) (l-m)!/(l+m)!)
  * P_l^m(cos theta) e^(i m phi) (Condon-Shortley phase), as *re + i *im. theta is the polar
- * angle from +z in [0, pi], phi the azimuth (any finite value). Errors:
- * SPHARM_ERR_BAD_ORDER, SPHARM_ERR_DOMAIN (theta outside [0, pi]), SPHARM_ERR_NON_FINITE,
+ * angle from +z in [0, pi], phi the azimuth (|phi| <= 2^20 pi/2, about 1.6e6). Errors:
+ * SPHARM_ERR_BAD_ORDER, SPHARM_ERR_DOMAIN (theta outside [0, pi], or |phi| above that bound:
+ * reduce it modulo 2 pi first), SPHARM_ERR_NON_FINITE,
  * SPHARM_ERR_LMAX_TOO_LARGE; *re and *im are written only on success.
  *
  * # Safety
@@ -1527,11 +1528,12 @@ int32_t spharm_rotate_f32(uint32_t lmax,
                           size_t len);
 
 /**
- * Overlap: input and out may be the same buffer (in place) or overlap in any way, up to
- * lmax 15 (through a 2 KiB stack copy of input); above, SPHARM_ERR_OVERLAP.
+ * Overlap: input and out may be the same buffer (in place) or overlap in any way, at any
+ * lmax (the input is moved into out, then turned in place; no copy).
  * Rotates SH coefficients about +z by angle radians (right-handed), as spharm_rotate_f64
  * with the matrix [[c, -s, 0], [s, c, 0], [0, 0, 1]], in O(lmax^2). Errors as
- * spharm_rotate_f64 (no SPHARM_ERR_NOT_ROTATION; SPHARM_ERR_OVERFLOW when sqrt(2) max |input|
+ * spharm_rotate_f64 (no SPHARM_ERR_NOT_ROTATION; SPHARM_ERR_DOMAIN when |angle| > 2^20 pi/2,
+ * about 1.6e6: reduce it modulo 2 pi first; SPHARM_ERR_OVERFLOW when sqrt(2) max |input|
  * exceeds half the largest finite value); out untouched on error.
  *
  * # Safety

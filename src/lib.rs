@@ -103,6 +103,14 @@ pub use index::{LMAX_LIMIT, Order, acn, count, degree_order};
 pub use irradiance::{eval as irradiance, l2_rgb as irradiance_l2_rgb};
 pub use real::Real;
 
+/// The largest `|angle|` in radians that the functions taking an angle of any size accept
+/// ([`rotate::about_z`], [`legendre::ylm`]): `2^20 pi/2`, about `1.6e6`. Beyond it they
+/// return [`Error::Domain`]; reduce such an angle modulo `2 pi` first. Below it the sine
+/// and cosine are reduced in a few steps (Cody and Waite), within 2 ulp, without the
+/// large-argument reduction whose tables cost several hundred bytes of stack on
+/// microcontrollers.
+pub const ANGLE_MAX: f64 = trig::BOUND;
+
 /// Pages for each kind of user, from `docs/`: their Rust code blocks are doctests.
 pub mod guide {
     #[doc = include_str!("../docs/firmware.md")]

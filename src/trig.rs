@@ -76,6 +76,25 @@ pub(crate) fn sincos(x: f64) -> (f64, f64) {
     }
 }
 
+/// `(sin x, cos x)` of a caller's angle in its own precision: [`Error::NonFinite`] for a NaN
+/// or infinite `x`, [`Error::Domain`] for `|x| > BOUND` (`2^20 pi/2`, about `1.6e6`), where
+/// the reduction would need libm's large-argument path.
+///
+/// [`Error::NonFinite`]: crate::Error::NonFinite
+/// [`Error::Domain`]: crate::Error::Domain
+#[inline]
+pub(crate) fn sincos_checked<T: crate::Real>(x: T) -> Result<(T, T), crate::Error> {
+    let x = x.to_f64();
+    if !x.is_finite() {
+        return Err(crate::Error::NonFinite);
+    }
+    if x.abs() > BOUND {
+        return Err(crate::Error::Domain);
+    }
+    let (s, c) = sincos(x);
+    Ok((T::from_f64(s), T::from_f64(c)))
+}
+
 /// `sin x` for `|x| <= BOUND`.
 #[inline]
 pub(crate) fn sin(x: f64) -> f64 {

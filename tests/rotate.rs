@@ -429,6 +429,15 @@ fn rotate_z_equals_rotate() {
             worst = worst.max(diff);
         }
     }
+    // In place: the same bits.
+    for lmax in [0, 1, 5, 40] {
+        let a = random_coeffs(&mut rng, lmax);
+        let mut z = vec![0.0; a.len()];
+        spharm::rotate::about_z(lmax, 2.5, &a, &mut z).unwrap();
+        let mut c = a.clone();
+        spharm::rotate::about_z_in_place(lmax, 2.5, &mut c).unwrap();
+        assert!(z.iter().zip(&c).all(|(x, y)| x.to_bits() == y.to_bits()));
+    }
     // And in f32.
     let a: Vec<f32> = (0..16).map(|k| k as f32 * 0.1 - 0.7).collect();
     let mut z = [0.0f32; 16];
@@ -569,6 +578,26 @@ fn errors_leave_out_untouched() {
         spharm::rotate::about_z(1, f64::NAN, &a, &mut out),
         Err(Error::NonFinite)
     );
+    // Angles beyond ANGLE_MAX are refused; at it they are reduced like any other.
+    let keep = out;
+    for t in [spharm::ANGLE_MAX * 1.000_001, -2e6, f64::MAX] {
+        assert_eq!(
+            spharm::rotate::about_z(3, t, &a, &mut out),
+            Err(Error::Domain)
+        );
+        let mut c = a;
+        assert_eq!(
+            spharm::rotate::about_z_in_place(3, t, &mut c),
+            Err(Error::Domain)
+        );
+        assert_eq!(c, a);
+    }
+    assert_eq!(out, keep);
+    // 2^20 turns of a quarter turn: (2^20 pi/2) mod 2 pi = 0, so ANGLE_MAX is the identity
+    // up to the rounding of ANGLE_MAX itself (about 1e-10 rad).
+    let mut turned = [0.0; 16];
+    spharm::rotate::about_z(3, spharm::ANGLE_MAX, &a, &mut turned).unwrap();
+    assert!(max_diff(&turned, &a) < 1e-9 * norm(&a));
     assert_eq!(
         spharm::rotate::by_matrix(spharm::LMAX_LIMIT + 1, &IDENTITY, &a, &mut out),
         Err(Error::LmaxTooLarge)

@@ -590,9 +590,18 @@ fn legendre_and_complex_at_the_edges() {
         }
     }
     let thetas = [0.0, 1e-300, 1e-150, 1e-8, 0.5, PI / 2.0, PI - 1e-8, PI];
-    let phis = [0.0, -1e-300, 1.0, -PI, 1e10, 1e300, -f64::MAX];
+    let phis = [0.0, -1e-300, 1.0, -PI, 1.6e6, -spharm::ANGLE_MAX];
     for l in [0usize, 1, 5, 64, 512] {
         for &theta in &thetas {
+            // Beyond ANGLE_MAX an azimuth is refused, never turned into NaN.
+            for phi in [1e10, 1e300, -f64::MAX] {
+                let r = spharm::legendre::ylm(l, l as isize, theta, phi);
+                assert_eq!(
+                    r.err(),
+                    Some(spharm::Error::Domain),
+                    "Y_{l}^{l}({theta}, {phi})"
+                );
+            }
             for &phi in &phis {
                 let want = band_norm(l).powi(2);
                 let sum = csum((-(l as isize)..=l as isize).map(|m| {
@@ -609,8 +618,13 @@ fn legendre_and_complex_at_the_edges() {
                     1e-13 * want,
                     "complex Unsold l = {l}, {theta}, {phi}"
                 );
-                // Azimuths beyond the f32 range saturate to the largest f32.
-                let phi32 = phi.clamp(-f32::MAX as f64, f32::MAX as f64) as f32;
+                // ANGLE_MAX rounds up in f32: the float just inside it.
+                let phi32 = phi as f32;
+                let phi32 = if (phi32 as f64).abs() > spharm::ANGLE_MAX {
+                    phi32 * (1.0 - f32::EPSILON)
+                } else {
+                    phi32
+                };
                 let sum32 = csum((-(l as isize)..=l as isize).map(|m| {
                     let y = spharm::legendre::ylm(l, m, theta as f32, phi32).unwrap();
                     assert!(y.re.is_finite() && y.im.is_finite());
@@ -1069,11 +1083,27 @@ fn f32_precision_boundaries() {
 // ---------------------------------------------------------------------------------------
 
 // `complex(l, m, theta, phi)` formed `|m| * phi`, which overflows for a finite azimuth with
-// `|phi| > T::MAX / |m|`: the result was NaN + NaN i with `Ok` status, though the docs take
-// "phi the azimuth (any finite value)" (the same through `spharm_complex_*`).
+// `|phi| > T::MAX / |m|`: the result was NaN + NaN i with `Ok` status (the same through
+// `spharm_complex_*`). Azimuths up to `ANGLE_MAX` now give finite values, larger ones
+// `Error::Domain`.
 #[test]
 fn regression_complex_finite_at_huge_finite_azimuths() {
     for (l, m, phi) in [(2, 2, f64::MAX), (5, -5, -f64::MAX), (512, 3, 1e308)] {
+        let r = spharm::legendre::ylm(l, m, 0.5f64, phi);
+        assert_eq!(
+            r.err(),
+            Some(spharm::Error::Domain),
+            "f64 Y_{l}^{m}(0.5, {phi})"
+        );
+        let r = spharm::legendre::ylm(l, m, 0.5f32, (phi as f32).clamp(-f32::MAX, f32::MAX));
+        assert_eq!(
+            r.err(),
+            Some(spharm::Error::Domain),
+            "f32 Y_{l}^{m}(0.5, {phi})"
+        );
+    }
+    let big = spharm::ANGLE_MAX;
+    for (l, m, phi) in [(2, 2, big), (5, -5, -big), (512, 3, 1e6)] {
         let y = spharm::legendre::ylm(l, m, 0.5f64, phi).unwrap();
         assert!(
             y.re.is_finite() && y.im.is_finite(),
@@ -1081,7 +1111,7 @@ fn regression_complex_finite_at_huge_finite_azimuths() {
         );
         assert!(y.re.hypot(y.im) <= band_norm(l) * (1.0 + 1e-12));
     }
-    for (l, m, phi) in [(2, 2, f32::MAX), (5, -5, -f32::MAX), (512, 3, 1e38)] {
+    for (l, m, phi) in [(2, 2, 1.6e6f32), (5, -5, -1.6e6), (512, 3, 1e6)] {
         let y = spharm::legendre::ylm(l, m, 0.5f32, phi).unwrap();
         assert!(
             y.re.is_finite() && y.im.is_finite(),

@@ -133,6 +133,25 @@ static void test_eval_l2(void)
     }
 }
 
+/* The planar (SoA) l <= 2 batch: plane k holds Y_k of every direction. */
+static void test_eval_l2_soa(void)
+{
+    float x[NDIRS], y[NDIRS], z[NDIRS], got[9 * NDIRS];
+    double want[9 * NDIRS];
+    for (int i = 0; i < NDIRS; i++) {
+        double u[3], w[9];
+        unit(DIRS[i], u);
+        x[i] = (float)u[0];
+        y[i] = (float)u[1];
+        z[i] = (float)u[2];
+        table_l2(u, w);
+        for (int k = 0; k < 9; k++) want[k * NDIRS + i] = w[k];
+    }
+    check_status("spharm_eval_l2_soa_f32 status",
+                 spharm_eval_l2_soa_f32(x, y, z, NDIRS, got, 9 * NDIRS), SPHARM_OK);
+    check_vec("spharm_eval_l2_soa_f32 vs MATH.md (26)", got, want, 9 * NDIRS, 1e-6);
+}
+
 /* Runtime lmax 16: Unsold per band, Y_{l,0}(+z), and the addition theorem. */
 static void test_eval_lmax16(void)
 {
@@ -299,6 +318,7 @@ int main(void)
 {
     printf("spharm C firmware test (thumbv7em libspharm.a, mps2-an386)\n");
     test_eval_l2();
+    test_eval_l2_soa();
     test_eval_lmax16();
     test_irradiance();
     test_rotation();

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Worst-case stack use of every exported spharm_* function in a linked Cortex-M ELF.
 
-usage: stack.py ELF HEADER [-v] [--without=NAME] [--prefix=PREFIX]
+usage: stack.py ELF HEADER [-v] [--frames] [--without=NAME] [--prefix=PREFIX]
 
 Frame sizes come from the `.stack_sizes` section that rustc emits with nightly's
 `-Z emit-stack-sizes` (kept in the ELF by ../common/mps2-an386.ld). Functions without an
@@ -20,6 +20,7 @@ Prints one line per export: name, bytes, `+callback` or `-`, the deepest chain. 
 non-zero on recursion (no finite bound). `--without=NAME` leaves out every function whose
 demangled name contains NAME (to see what one routine costs). `--prefix=PREFIX` reports the
 functions whose names start with PREFIX instead of spharm_ (the Rust size probes, probe_).
+`--frames` writes each function's own frame after its name in the chain (`name:bytes`).
 """
 import re
 import subprocess
@@ -27,6 +28,7 @@ import sys
 
 elf, header = sys.argv[1], sys.argv[2]
 verbose = "-v" in sys.argv
+frames = "--frames" in sys.argv
 without = [a.split("=", 1)[1] for a in sys.argv if a.startswith("--without=")]
 prefix = ([a.split("=", 1)[1] for a in sys.argv if a.startswith("--prefix=")] or ["spharm_"])[-1]
 P = "arm-none-eabi-"
@@ -214,7 +216,8 @@ callbacks = {m.group(1) for m in re.finditer(r"\b(spharm_\w+)\(([^;]*)\);", text
 for f in sorted(g for g in funcs.values() if g.startswith(prefix)):
     s, chain = analyse(f)
     flag = "+callback" if f in callbacks else "-"
-    print(f"{f}\t{s}\t{flag}\t{' > '.join(short(c) for c in chain)}")
+    names_in_chain = [short(c) + (f":{frame(c)}" if frames else "") for c in chain]
+    print(f"{f}\t{s}\t{flag}\t{' > '.join(names_in_chain)}")
 
 both = [f for f in own if f in pushed]
 exact = sum(1 for f in both if pushed[f] == own[f])

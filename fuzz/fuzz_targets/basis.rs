@@ -246,6 +246,10 @@ fn complex<T: F>(r: &mut Input) {
         theta.is_finite() && !(theta >= T::ZERO && theta <= T::PI),
         SPHARM_ERR_DOMAIN,
     );
+    e.value(
+        phi.is_finite() && phi.to_f64().abs() > spharm::ANGLE_MAX,
+        SPHARM_ERR_DOMAIN,
+    );
     let st = unsafe { T::c_complex(l, m, theta, phi, re.ptr(), im.ptr()) };
     if e.check(st, &[], &[(&re, 1), (&im, 1)]) {
         let (a, b) = (re.data()[0].to_f64(), im.data()[0].to_f64());

@@ -255,6 +255,10 @@ fn rotate_z<T: F>(r: &mut Input) {
         SPHARM_ERR_BUFFER_TOO_SMALL,
     );
     e.value(!angle.is_finite(), SPHARM_ERR_NON_FINITE);
+    e.value(
+        angle.is_finite() && angle.to_f64().abs() > spharm::ANGLE_MAX,
+        SPHARM_ERR_DOMAIN,
+    );
     if let Some(n) = n.filter(|&n| n <= input.len) {
         e.value(!finite(&input.initial()[..n]), SPHARM_ERR_NON_FINITE);
     }
@@ -271,7 +275,7 @@ fn rotate_z<T: F>(r: &mut Input) {
             &fill,
             n,
             shift,
-            n > 256,
+            false,
             |i, o| unsafe { T::c_rotate_z(lmax, angle, i, o, n) },
         );
     }

@@ -102,7 +102,8 @@ pub use unity::{from_unity, from_unity_shader, to_unity, to_unity_shader};
 
 use crate::error::Error;
 use crate::real::Real;
-use crate::rotate::{AxisMap, remap_axes};
+use crate::rotate::AxisMap;
+use crate::rotate::axes::remap_axes_l2;
 
 // The prescale `N_k A_hat_l / pi` of Unity's `SphericalHarmonicsL2` and Filament's shader
 // coefficients, correctly rounded (17 digits; closed forms tested below and by mpmath in
@@ -143,7 +144,7 @@ fn in_range<T: Real, const N: usize>(v: [T; N]) -> Result<[T; N], Error> {
 fn remap_rgb<T: Real>(map: AxisMap, light: &[T; 27]) -> Result<[T; 27], Error> {
     let mut out = [T::ZERO; 27];
     for (src, dst) in light.chunks_exact(9).zip(out.chunks_exact_mut(9)) {
-        remap_axes(2, map, src, dst)?;
+        remap_axes_l2(2, map, src, dst)?;
     }
     Ok(out)
 }

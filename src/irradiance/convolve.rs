@@ -81,14 +81,16 @@ pub fn zonal_coeffs_into<'a, T: Real>(
     }
     let bound = total * 2.0 * core::f64::consts::PI * crate::range::basis_bound(lmax).max(1.0);
     if !crate::range::fits::<T>(bound) {
-        // Run the sums once without writing, 256 bands at a time on the stack.
+        // Run the sums once without writing, WINDOW bands at a time on the stack (fewer on
+        // microcontrollers, whose stacks are small: more passes over the nodes instead).
+        const WINDOW: usize = if crate::kernels::tile::TILED { 256 } else { 32 };
         let mut l0 = 0;
         while l0 <= lmax {
-            let mut acc = [T::ZERO; 256];
-            let acc = acc.get_mut(..256.min(lmax + 1 - l0)).unwrap_or(&mut []);
+            let mut acc = [T::ZERO; WINDOW];
+            let acc = acc.get_mut(..WINDOW.min(lmax + 1 - l0)).unwrap_or(&mut []);
             zonal_sums(lmax, l0, &mut k, acc)?;
             crate::range::check(acc)?;
-            l0 += 256;
+            l0 += WINDOW;
         }
     }
     let out = out(lmax + 1)?;

@@ -368,9 +368,21 @@ pub fn l2_planes<T: Real, S: Slot<T>>(x: &[T], y: &[T], z: &[T], out: &mut [S]) 
     if y.len() != n || z.len() != n {
         return;
     }
-    let Some(planes) = split9(out, n) else {
+    let Some(mut planes) = split9(out, n) else {
         return;
     };
+    if !super::tile::TILED {
+        // Microcontrollers: one direction at a time, no chunk of eight (0.6 KiB of soft-float
+        // f64 values) and no nine plane iterators on a small stack.
+        for (i, ((&xi, &yi), &zi)) in x.iter().zip(y).zip(z).enumerate() {
+            for (plane, v) in planes.iter_mut().zip(l2([xi, yi, zi])) {
+                if let Some(d) = plane.get_mut(i) {
+                    d.set(v);
+                }
+            }
+        }
+        return;
+    }
     let [p0, p1, p2, p3, p4, p5, p6, p7, p8] = planes;
     let mut planes = [p0, p1, p2, p3, p4, p5, p6, p7, p8].map(|p| p.chunks_exact_mut(LANES));
     let (xs, ys, zs) = (

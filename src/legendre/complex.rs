@@ -20,21 +20,23 @@ pub struct Complex<T> {
 }
 
 /// The complex spherical harmonic `Y_l^m(theta, phi)` (MATH.md (4)), Condon-Shortley phase,
-/// for `-l <= m <= l`, polar angle `theta` in `[0, pi]` (from +z) and any finite azimuth
-/// `phi` (radians).
+/// for `-l <= m <= l`, polar angle `theta` in `[0, pi]` (from +z) and azimuth `phi`
+/// (radians, `|phi| <= ANGLE_MAX`, about `1.6e6`).
 ///
-/// Cost: `O(l)` operations, one `sincos` of `phi` and one of `theta` (libm), and
-/// `O(log m)` multiplications for `e^(i m phi)`.
+/// Cost: `O(l)` operations, one bounded `sincos` of `phi` and one of `theta` (see
+/// [`ANGLE_MAX`]), and `O(log m)` multiplications for `e^(i m phi)`.
 ///
 /// # Errors
 /// [`Error::BadOrder`] for `|m| > l`, [`Error::NonFinite`] for a NaN or infinite angle,
-/// [`Error::Domain`] for `theta` outside `[0, pi]`, [`Error::LmaxTooLarge`] for
-/// `l > LMAX_LIMIT`.
+/// [`Error::Domain`] for `theta` outside `[0, pi]` or `|phi| > ANGLE_MAX` (reduce `phi`
+/// modulo `2 pi` first), [`Error::LmaxTooLarge`] for `l > LMAX_LIMIT`.
 ///
 /// Accuracy: within `1e-13 sqrt((2l+1)/(4 pi))` of mpmath in f64 for the tested l <= 30
 /// (`tests/reference.rs`). The phase is `e^(i phi)` raised to the power `m` (never the product
-/// `m phi`, which would overflow for huge finite `phi`), so it is as accurate as libm's
-/// reduction of `phi` plus `log2(m)` roundings.
+/// `m phi`), so it is as accurate as the sine and cosine of `phi` (2 ulp) plus `log2(m)`
+/// roundings.
+///
+/// [`ANGLE_MAX`]: crate::ANGLE_MAX
 ///
 /// ```
 /// use spharm::legendre::ylm;
@@ -56,9 +58,10 @@ pub fn ylm<T: Real>(l: usize, m: isize, theta: T, phi: T) -> Result<Complex<T>, 
     if !(theta >= T::ZERO && theta <= T::PI) {
         return Err(Error::Domain);
     }
-    let (s, x) = theta.sin_cos();
-    let q = qn(l, mu, x, s.abs()).plain()[0];
-    let (sin_m, cos_m) = phase(mu, phi);
+    let e1 = crate::trig::sincos_checked(phi)?;
+    let (s, x) = crate::trig::sincos(theta.to_f64());
+    let q = qn(l, mu, T::from_f64(x), T::from_f64(s.abs())).plain()[0];
+    let (sin_m, cos_m) = phase(mu, e1);
     // Y_l^mu = (-1)^mu Qn e^(i mu phi); Y_l^-mu = (-1)^mu conj(Y_l^mu) = Qn e^(-i mu phi).
     Ok(if m >= 0 {
         let q = if mu % 2 == 1 { -q } else { q };
@@ -74,11 +77,10 @@ pub fn ylm<T: Real>(l: usize, m: isize, theta: T, phi: T) -> Result<Complex<T>, 
     })
 }
 
-/// `(sin(mu phi), cos(mu phi))` as `e^(i phi)` raised to the power `mu` by repeated
-/// squaring: `mu phi` is never formed, so it cannot overflow for huge finite `phi`, and
-/// the error grows like `log2(mu)` rounding steps beyond libm's `sincos(phi)`.
-fn phase<T: Real>(mu: usize, phi: T) -> (T, T) {
-    let (s, c) = phi.sin_cos();
+/// `(sin(mu phi), cos(mu phi))` from `(sin phi, cos phi)`, as `e^(i phi)` raised to the
+/// power `mu` by repeated squaring: `mu phi` is never formed, and the error grows like
+/// `log2(mu)` rounding steps beyond that of `(sin phi, cos phi)`.
+fn phase<T: Real>(mu: usize, (s, c): (T, T)) -> (T, T) {
     let (mut base_c, mut base_s) = (c, s);
     let (mut acc_c, mut acc_s) = (T::ONE, T::ZERO);
     let mut e = mu;

@@ -175,12 +175,36 @@ pub fn remap_axes<T: Real>(
     input: &[T],
     out: &mut [T],
 ) -> Result<(), Error> {
+    remap_with(lmax, map, input, out, crate::rotate::by_matrix)
+}
+
+/// [`remap_axes`] for `lmax <= 2` only, through [`super::by_matrix_l2`] (the l <= 2 engine
+/// formats: no general rotation path in their call graph).
+pub(crate) fn remap_axes_l2<T: Real>(
+    lmax: usize,
+    map: AxisMap,
+    input: &[T],
+    out: &mut [T],
+) -> Result<(), Error> {
+    remap_with(lmax, map, input, out, super::by_matrix_l2)
+}
+
+/// [`remap_axes`] with `rotate` as the rotation: the map's matrix, or for an improper map
+/// minus it (a rotation) followed by a sign flip of the odd bands.
+#[inline(always)]
+fn remap_with<T: Real>(
+    lmax: usize,
+    map: AxisMap,
+    input: &[T],
+    out: &mut [T],
+    rotate: impl FnOnce(usize, &[T; 9], &[T], &mut [T]) -> Result<(), Error>,
+) -> Result<(), Error> {
     let (input, out) = super::in_out(lmax, input, out)?;
     if map.is_proper() {
-        return crate::rotate::by_matrix(lmax, &map.matrix(), input, out);
+        return rotate(lmax, &map.matrix(), input, out);
     }
     let q = map.matrix::<T>().map(|v| -v);
-    crate::rotate::by_matrix(lmax, &q, input, out)?;
+    rotate(lmax, &q, input, out)?;
     for l in (1..=lmax).step_by(2) {
         if let Some(band) = out.get_mut(l * l..(l + 1) * (l + 1)) {
             for c in band {

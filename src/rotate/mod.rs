@@ -40,7 +40,7 @@
 //! l = 1200 in a one-off run); a delta light's coefficients rotate to those of the rotated
 //! direction within `1.4e-14` of the band norm at l = 100.
 
-mod axes;
+pub(crate) mod axes;
 mod closed;
 mod wigner;
 
@@ -267,11 +267,45 @@ fn z_rotate<T: Real>(lmax: usize, e1: Phase<T>, out: &mut [T]) {
 ///     assert!((out[k] - want[k]).abs() < 1e-15);
 /// }
 /// ```
+// Not inlined: its checks would be copied into every caller (firmware flash).
+#[inline(never)]
 pub fn by_matrix<T: Real>(
     lmax: usize,
     rot: &[T; 9],
     input: &[T],
     out: &mut [T],
+) -> Result<(), Error> {
+    rotate_with(lmax, rot, input, out, |quat, input, out| match lmax {
+        0..=2 => closed::rotate_l2(lmax, &matrix(quat), input, out),
+        _ => wigner::rotate_any(lmax, quat, input, out),
+    })
+}
+
+/// [`by_matrix`] for `lmax <= 2` only ([`Error::LmaxTooLarge`] above, nothing written): the
+/// closed form without the general path, so that the l <= 2 engine formats do not carry the
+/// general path's frame on small targets' stacks.
+pub(crate) fn by_matrix_l2<T: Real>(
+    lmax: usize,
+    rot: &[T; 9],
+    input: &[T],
+    out: &mut [T],
+) -> Result<(), Error> {
+    if lmax > 2 {
+        return Err(Error::LmaxTooLarge);
+    }
+    rotate_with(lmax, rot, input, out, |quat, input, out| {
+        closed::rotate_l2(lmax, &matrix(quat), input, out)
+    })
+}
+
+/// [`by_matrix`]'s checks, then `rotate(quaternion, input, out)` on the checked prefixes.
+#[inline(always)]
+fn rotate_with<T: Real>(
+    lmax: usize,
+    rot: &[T; 9],
+    input: &[T],
+    out: &mut [T],
+    rotate: impl FnOnce([T; 4], &[T], &mut [T]),
 ) -> Result<(), Error> {
     let (input, out) = in_out(lmax, input, out)?;
     if !rot.iter().all(|v| v.is_finite()) {
@@ -279,11 +313,7 @@ pub fn by_matrix<T: Real>(
     }
     check_matrix(rot)?;
     in_range(lmax, input)?;
-    let quat = quaternion(rot);
-    match lmax {
-        0..=2 => closed::rotate_l2(lmax, &matrix(quat), input, out),
-        _ => wigner::rotate_any(lmax, quat, input, out),
-    }
+    rotate(quaternion(rot), input, out);
     Ok(())
 }
 
@@ -300,6 +330,8 @@ pub fn by_matrix<T: Real>(
 /// Nothing is written to `out` on error. [`Error::LmaxTooLarge`] for `lmax > LMAX_LIMIT`;
 /// [`Error::BufferTooSmall`] when `input` or `out` is shorter than `(lmax+1)^2`;
 /// [`Error::NonFinite`] for a NaN or infinite `angle` or entry of `input[..(lmax+1)^2]`;
+/// [`Error::Domain`] for `|angle| > 2^20 pi/2` (about `1.6e6`; reduce it modulo `2 pi`
+/// first), which keeps the angle's reduction short and its stack small;
 /// [`Error::Overflow`] when `sqrt(2) max |input|` exceeds half the largest finite value
 /// (beyond which `cos(m t) a - sin(m t) b` may not fit).
 ///
@@ -314,13 +346,34 @@ pub fn by_matrix<T: Real>(
 /// ```
 pub fn about_z<T: Real>(lmax: usize, angle: T, input: &[T], out: &mut [T]) -> Result<(), Error> {
     let (input, out) = in_out(lmax, input, out)?;
-    if !angle.is_finite() {
-        return Err(Error::NonFinite);
-    }
+    let (s, c) = crate::trig::sincos_checked(angle)?;
     z_in_range(input)?;
-    let (s, c) = angle.sin_cos();
     out.copy_from_slice(input);
     z_rotate(lmax, [c, s], out);
+    Ok(())
+}
+
+/// [`about_z`] in place: rotates `coeffs[..(lmax+1)^2]` about +z by `angle`. Each pair
+/// `(a_{l,m}, a_{l,-m})` is turned from its own two values, so the result is [`about_z`]'s
+/// bit for bit, with no copy.
+///
+/// # Errors
+/// As [`about_z`], `coeffs` standing for both buffers; nothing is written on error.
+///
+/// ```
+/// let mut c = [0.0f64, 0.0, 0.0, 1.0];
+/// spharm::rotate::about_z_in_place(1, core::f64::consts::FRAC_PI_2, &mut c).unwrap();
+/// assert!((c[1] - 1.0).abs() < 1e-15 && c[3].abs() < 1e-15);
+/// ```
+pub fn about_z_in_place<T: Real>(lmax: usize, angle: T, coeffs: &mut [T]) -> Result<(), Error> {
+    let n = checked_count(lmax)?;
+    let coeffs = prefix_mut(coeffs, n)?;
+    if !coeffs.iter().all(|v| v.is_finite()) {
+        return Err(Error::NonFinite);
+    }
+    let (s, c) = crate::trig::sincos_checked(angle)?;
+    z_in_range(coeffs)?;
+    z_rotate(lmax, [c, s], coeffs);
     Ok(())
 }
 

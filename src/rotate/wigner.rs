@@ -335,7 +335,9 @@ fn accumulate_pair<T: Real>(
 }
 
 /// The general path: `out = Z(alpha) E(beta) Z(gamma) input` for the rotation of the unit
-/// quaternion `quat`; `input` and `out` are exactly `(lmax+1)^2` long.
+/// quaternion `quat`; `input` and `out` are exactly `(lmax+1)^2` long. Never inlined: its
+/// frame and the closed form's are then alternatives on the stack, not a sum.
+#[inline(never)]
 pub(super) fn rotate_any<T: Real>(lmax: usize, quat: [T; 4], input: &[T], out: &mut [T]) {
     let [w, qx, qy, qz] = quat;
     let (c, half_sum) = polar(w, qz); // cos(beta/2), e^{i (alpha+gamma)/2}

@@ -362,11 +362,11 @@ fn at_least(cutoff: usize, delta: f64, floor: f64) -> bool {
     let n = 8 * (cutoff + 1);
     let h = PI / n as f64;
     let theta = |i: usize| PI - h * i as f64;
-    let e_at = |t: f64| delta_irradiance(cutoff, delta, <f64 as Real>::cos(t));
+    let e_at = |t: f64| delta_irradiance(cutoff, delta, crate::trig::cos(t));
     let x_at = |i: usize| match i {
         0 => -1.0,
         _ if i == n => 1.0,
-        _ => <f64 as Real>::cos(theta(i)),
+        _ => crate::trig::cos(theta(i)),
     };
     // The samples, LANES at a time from `base` (they are read in increasing order); one at
     // a time on microcontrollers, whose stacks are small and which have no vector lanes.

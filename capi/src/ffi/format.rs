@@ -11,7 +11,8 @@ use super::status::*;
 use spharm::Real;
 
 /// Reads `M` values from `input` (at least `M` of `input_len`), converts them with `f`, and
-/// writes the `N` results to `out` (at least `N` of `out_len`).
+/// writes the `N` results to `out` (at least `N` of `out_len`). The result is complete before
+/// the first write, so `input` and `out` may overlap.
 unsafe fn convert_impl<T: Real, const M: usize, const N: usize>(
     input: *const T,
     input_len: usize,
@@ -20,21 +21,14 @@ unsafe fn convert_impl<T: Real, const M: usize, const N: usize>(
     f: impl FnOnce(&[T; M]) -> Result<[T; N], spharm::Error>,
 ) -> Status {
     // SAFETY (all unsafe calls below): the pointer contracts are the export's # Safety.
-    let input = unsafe { in_slice(input, input_len)? };
+    in_ptr(input, input_len)?;
     let out = out_ptr(out, out_len)?;
-    check_len(M, input.len())?;
+    check_len(M, input_len)?;
     check_len(N, out.len())?;
-    let mut a = [T::ZERO; M];
-    for (d, &s) in a.iter_mut().zip(input) {
-        *d = s;
-    }
-    // Finite inputs whose conversion does not fit are the core's Error::Overflow.
-    let v = to_status(f(&a))?;
-    let dst = unsafe { out.uninit(N)? };
-    for (d, &x) in dst.iter_mut().zip(&v) {
-        d.write(x);
-    }
-    Ok(())
+    // Finite inputs whose conversion does not fit are the core's Error::Overflow. The view
+    // of the input ends here, before out is written.
+    let v = to_status(f(unsafe { in_ref::<T, M>(input)? }))?;
+    unsafe { out.put(&v) }
 }
 
 /// spharm::format::from_unity_shader of 28 shader constants (SHC.w, which may be anything,
@@ -48,28 +42,24 @@ fn to_shader<T: Real>(l: &[T; 27]) -> Result<[T; 28], spharm::Error> {
     spharm::format::to_unity_shader(l).map(flatten::<_, 4, 7, 28>)
 }
 
-/// spharm::format::pack_vec4x7 as 28 consecutive values.
-fn pack_vec4x7<T: Real>(l: &[T; 27]) -> [T; 28] {
-    flatten(spharm::format::pack_vec4x7(l))
-}
-
-/// spharm::format::pack_mat4x3 as 48 consecutive values (three row-major 4x4 matrices).
-fn pack_mat4x3<T: Real>(l: &[T; 27]) -> [T; 48] {
-    flatten(spharm::format::pack_mat4x3(l).map(flatten::<_, 4, 4, 16>))
-}
-
 /// `[T; 28]` as seven `[T; 4]`.
 fn vec4x7<T: Real>(p: &[T; 28]) -> [[T; 4]; 7] {
     core::array::from_fn(|i| core::array::from_fn(|j| p[4 * i + j]))
 }
 
-unsafe fn pack_impl<T: Real, const N: usize>(
-    light: *const T,
-    out: *mut T,
-    pack: impl FnOnce(&[T; 27]) -> [T; N],
-) -> Status {
-    let light = unsafe { in_array::<T, 27>(light)? };
-    unsafe { write_all(out, N, &pack(&light)) }
+/// spharm::format::pack_vec4x7 of the 27 values at `light`, written as 28 consecutive
+/// values (complete before the first write, so the two may overlap).
+unsafe fn pack_vec4x7_impl<T: Real>(light: *const T, out: *mut T) -> Status {
+    // SAFETY (both): the pointer contracts are the export's # Safety.
+    let packed = spharm::format::pack_vec4x7(unsafe { in_ref::<T, 27>(light)? });
+    unsafe { out_ptr(out, 28)?.put_iter(28, packed.iter().flatten()) }
+}
+
+/// spharm::format::pack_mat4x3 as 48 consecutive values (three row-major 4x4 matrices).
+unsafe fn pack_mat4x3_impl<T: Real>(light: *const T, out: *mut T) -> Status {
+    // SAFETY (both): the pointer contracts are the export's # Safety.
+    let packed = spharm::format::pack_mat4x3(unsafe { in_ref::<T, 27>(light)? });
+    unsafe { out_ptr(out, 48)?.put_iter(48, packed.iter().flatten().flatten()) }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -413,7 +403,7 @@ pub unsafe extern "C" fn spharm_from_filament_f32(
 #[unsafe(no_mangle)]
 #[cfg_attr(feature = "no-panic-check", no_panic::no_panic)]
 pub unsafe extern "C" fn spharm_pack_vec4x7_f64(light: *const f64, out: *mut f64) -> i32 {
-    guard(|| unsafe { pack_impl(light, out, pack_vec4x7) })
+    guard(|| unsafe { pack_vec4x7_impl(light, out) })
 }
 
 /// As spharm_pack_vec4x7_f64, in single precision.
@@ -423,7 +413,7 @@ pub unsafe extern "C" fn spharm_pack_vec4x7_f64(light: *const f64, out: *mut f64
 #[unsafe(no_mangle)]
 #[cfg_attr(feature = "no-panic-check", no_panic::no_panic)]
 pub unsafe extern "C" fn spharm_pack_vec4x7_f32(light: *const f32, out: *mut f32) -> i32 {
-    guard(|| unsafe { pack_impl(light, out, pack_vec4x7) })
+    guard(|| unsafe { pack_vec4x7_impl(light, out) })
 }
 
 /// Overlap: light and out may overlap in any way (light is read first).
@@ -438,7 +428,7 @@ pub unsafe extern "C" fn spharm_pack_vec4x7_f32(light: *const f32, out: *mut f32
 #[unsafe(no_mangle)]
 #[cfg_attr(feature = "no-panic-check", no_panic::no_panic)]
 pub unsafe extern "C" fn spharm_pack_mat4x3_f64(light: *const f64, out: *mut f64) -> i32 {
-    guard(|| unsafe { pack_impl(light, out, pack_mat4x3) })
+    guard(|| unsafe { pack_mat4x3_impl(light, out) })
 }
 
 /// As spharm_pack_mat4x3_f64, in single precision.
@@ -448,5 +438,5 @@ pub unsafe extern "C" fn spharm_pack_mat4x3_f64(light: *const f64, out: *mut f64
 #[unsafe(no_mangle)]
 #[cfg_attr(feature = "no-panic-check", no_panic::no_panic)]
 pub unsafe extern "C" fn spharm_pack_mat4x3_f32(light: *const f32, out: *mut f32) -> i32 {
-    guard(|| unsafe { pack_impl(light, out, pack_mat4x3) })
+    guard(|| unsafe { pack_mat4x3_impl(light, out) })
 }

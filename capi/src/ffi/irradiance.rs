@@ -94,21 +94,19 @@ unsafe fn irradiance_l2_rgb_batch_impl<T: Real>(
     out: *mut T,
     out_len: usize,
 ) -> Status {
-    let light = unsafe { in_array::<T, 27>(light)? };
+    let light = unsafe { in_ref::<T, 27>(light)? };
     let normals = unsafe { in_slice(normals, mul(count_normals, 3)?)? };
     let out = out_ptr(out, out_len)?;
     let needed = mul(count_normals, 3)?;
     check_len(needed, out.len())?;
     disjoint(out.span(needed), &[Span::of(normals)])?;
+    // The Lambert factors folded into the coefficients once (light is read here, before out
+    // is written: the two may overlap); then one quadratic per channel and normal,
+    // vectorized across normals (as spharm::irradiance::l2_rgb_batch).
+    let poly = spharm::internal::kernels::RgbPoly::new(light);
     let out = unsafe { out.uninit(needed)? };
     let (normals, _) = normals.as_chunks::<3>();
-    // The Lambert factors folded into the coefficients once; then one quadratic per channel
-    // and normal, vectorized across normals (as spharm::irradiance::l2_rgb_batch).
-    dispatch::rgb_rows(
-        &spharm::internal::kernels::RgbPoly::new(&light),
-        normals,
-        out,
-    );
+    dispatch::rgb_rows(&poly, normals, out);
     Ok(())
 }
 

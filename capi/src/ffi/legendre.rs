@@ -81,8 +81,9 @@ pub unsafe extern "C" fn spharm_legendre_norm_f32(l: u32, m: i32, x: f32, out: *
 /// Overlap: re and im must not be the same double (SPHARM_ERR_OVERLAP).
 /// Complex spherical harmonic Y_l^m(theta, phi) = sqrt((2l+1)/(4 pi) (l-m)!/(l+m)!)
 /// P_l^m(cos theta) e^(i m phi) (Condon-Shortley phase), as *re + i *im. theta is the polar
-/// angle from +z in [0, pi], phi the azimuth (any finite value). Errors:
-/// SPHARM_ERR_BAD_ORDER, SPHARM_ERR_DOMAIN (theta outside [0, pi]), SPHARM_ERR_NON_FINITE,
+/// angle from +z in [0, pi], phi the azimuth (|phi| <= 2^20 pi/2, about 1.6e6). Errors:
+/// SPHARM_ERR_BAD_ORDER, SPHARM_ERR_DOMAIN (theta outside [0, pi], or |phi| above that bound:
+/// reduce it modulo 2 pi first), SPHARM_ERR_NON_FINITE,
 /// SPHARM_ERR_LMAX_TOO_LARGE; *re and *im are written only on success.
 ///
 /// # Safety

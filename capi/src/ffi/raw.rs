@@ -223,6 +223,19 @@ pub(crate) fn in_ptr<T>(p: *const T, len: usize) -> Result<*const T, i32> {
     Ok(p)
 }
 
+/// A read-only view of the `N` elements at `p` as an array, without copying them (a copy
+/// of 27 or 28 doubles is a frame of its own on small targets).
+///
+/// # Safety
+/// As [`in_slice`] with `len = N`: the view must not be used after anything writes the
+/// memory (an output over it may be written once the view's last use has passed).
+pub(crate) unsafe fn in_ref<'a, T, const N: usize>(p: *const T) -> Result<&'a [T; N], i32> {
+    check_ptr(p, N)?;
+    // SAFETY: non-null, aligned, N elements of valid byte length (checked above); validity
+    // for reads is the caller's contract. [T; N] has the layout of N consecutive T.
+    Ok(unsafe { &*p.cast::<[T; N]>() })
+}
+
 /// Copies `N` elements at `p` (fixed-size C array arguments such as `dir[3]`).
 ///
 /// # Safety
@@ -288,6 +301,29 @@ impl<T: Real> Out<T> {
         }
     }
 
+    /// The first `n` elements, set to the `n` elements at `input` by a `memmove` (any overlap
+    /// of the two gives the input's values), as a slice: call only once every check has
+    /// passed, and only when no reference to the input is alive.
+    ///
+    /// # Safety
+    /// `input` must be a checked pointer valid for reads of `n` initialized elements; the
+    /// output pointer must be valid for writes of `len` elements for `'a` and not accessed by
+    /// anyone else during `'a`.
+    pub(crate) unsafe fn moved_from<'a>(
+        self,
+        input: *const T,
+        n: usize,
+    ) -> Result<&'a mut [T], i32> {
+        check_len(n, self.len)?;
+        // SAFETY: n elements readable at input and writable at ptr (caller's contract);
+        // ptr::copy is a memmove, correct for overlapping ranges, and leaves the n output
+        // elements initialized before a slice exists.
+        unsafe {
+            core::ptr::copy(input, self.ptr, n);
+            Ok(core::slice::from_raw_parts_mut(self.ptr, n))
+        }
+    }
+
     /// The first `n` elements as a slice, for in/out buffers the caller initialized.
     ///
     /// # Safety
@@ -321,6 +357,27 @@ impl<T: Real> Out<T> {
     pub(crate) unsafe fn put(self, values: &[T]) -> Status {
         // SAFETY: forwarded contract.
         let dst = unsafe { self.uninit(values.len())? };
+        for (d, &v) in dst.iter_mut().zip(values) {
+            d.write(v);
+        }
+        Ok(())
+    }
+
+    /// Writes the first `n` values of `values` to the first `n` elements (checked against
+    /// the declared length first; nothing is written when it is shorter).
+    ///
+    /// # Safety
+    /// As [`Out::put`].
+    pub(crate) unsafe fn put_iter<'v>(
+        self,
+        n: usize,
+        values: impl IntoIterator<Item = &'v T>,
+    ) -> Status
+    where
+        T: 'v,
+    {
+        // SAFETY: forwarded contract.
+        let dst = unsafe { self.uninit(n)? };
         for (d, &v) in dst.iter_mut().zip(values) {
             d.write(v);
         }

@@ -50,18 +50,23 @@ unsafe fn rotate_z_impl<T: Real>(
     let out = out_ptr(out, len)?;
     let n = count(lmax)?;
     check_len(n, len)?;
-    let span = out.span(n);
-    let write = |input: &[T]| {
+    // Every check reads the input through a slice that ends before the first write; then
+    // the input is moved into out (a memmove, so any overlap works) and each (m, -m) pair is
+    // turned in place: the out-of-place result bit for bit, with no copy on the stack.
+    {
+        // SAFETY: the pointer contract is the export's # Safety; nothing writes yet.
+        let input = unsafe { core::slice::from_raw_parts(input, n) };
         if !angle.is_finite() || !input.iter().all(|v| v.is_finite()) {
             return Err(SPHARM_ERR_NON_FINITE);
         }
+        if angle.to_f64().abs() > spharm::ANGLE_MAX {
+            return Err(SPHARM_ERR_DOMAIN);
+        }
         to_status(spharm::internal::rotate_z_in_range(input))?;
-        // SAFETY: as in rotate_impl.
-        let out = unsafe { out.zeroed(n)? };
-        to_status(spharm::rotate::about_z(lmax as usize, angle, input, out))
-    };
-    // SAFETY: the pointer contracts are the export's # Safety.
-    unsafe { detached(input, n, span, write) }
+    }
+    // SAFETY: as above; no reference to the input is alive.
+    let out = unsafe { out.moved_from(input, n)? };
+    to_status(spharm::rotate::about_z_in_place(lmax as usize, angle, out))
 }
 
 unsafe fn remap_impl<T: Real>(
@@ -146,11 +151,12 @@ pub unsafe extern "C" fn spharm_rotate_f32(
     guard(|| unsafe { rotate_impl(lmax, rot, input, out, len) })
 }
 
-/// Overlap: input and out may be the same buffer (in place) or overlap in any way, up to
-/// lmax 15 (through a 2 KiB stack copy of input); above, SPHARM_ERR_OVERLAP.
+/// Overlap: input and out may be the same buffer (in place) or overlap in any way, at any
+/// lmax (the input is moved into out, then turned in place; no copy).
 /// Rotates SH coefficients about +z by angle radians (right-handed), as spharm_rotate_f64
 /// with the matrix [[c, -s, 0], [s, c, 0], [0, 0, 1]], in O(lmax^2). Errors as
-/// spharm_rotate_f64 (no SPHARM_ERR_NOT_ROTATION; SPHARM_ERR_OVERFLOW when sqrt(2) max |input|
+/// spharm_rotate_f64 (no SPHARM_ERR_NOT_ROTATION; SPHARM_ERR_DOMAIN when |angle| > 2^20 pi/2,
+/// about 1.6e6: reduce it modulo 2 pi first; SPHARM_ERR_OVERFLOW when sqrt(2) max |input|
 /// exceeds half the largest finite value); out untouched on error.
 ///
 /// # Safety

@@ -824,14 +824,25 @@ fn complex<T: Ffi>() {
             &call(l, m, theta, phi),
         );
     }
-    // Any finite azimuth, however large, gives finite values.
+    // Azimuths up to 2^20 pi/2 give finite values of the right modulus; beyond, DOMAIN.
     let a = check(
         &args,
         SPHARM_OK,
-        "complex huge phi",
-        &call(3, -3, 0.5, T::MAX.to_f64()),
+        "complex large phi",
+        &call(3, -3, 0.5, 1.6e6),
     );
+    let b = check(&args, SPHARM_OK, "complex phi 0", &call(3, -3, 0.5, 0.0));
+    let modulus = |a: &[Arg<T>]| a[0].data()[0].to_f64().hypot(a[1].data()[0].to_f64());
     assert!(finite(a[0].data()) && finite(a[1].data()));
+    assert!((modulus(&a) - modulus(&b)).abs() <= tol::<T>());
+    for phi in [-1.7e6, T::MAX.to_f64()] {
+        check(
+            &args,
+            SPHARM_ERR_DOMAIN,
+            "complex huge phi",
+            &call(3, -3, 0.5, phi),
+        );
+    }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1960,8 +1971,21 @@ fn rotation<T: Ffi>() {
         "rotate_z Inf",
         &call(1, T::INF),
     );
-    let a = check(&args, SPHARM_OK, "rotate_z huge angle", &call(1, T::MAX));
+    let a = check(
+        &args,
+        SPHARM_OK,
+        "rotate_z large angle",
+        &call(1, T::from_f64(1.6e6)),
+    );
     assert!(finite(&a[1].data()[..4]));
+    for angle in [T::from_f64(-1.7e6), T::MAX] {
+        check(
+            &args,
+            SPHARM_ERR_DOMAIN,
+            "rotate_z huge angle",
+            &call(1, angle),
+        );
+    }
 }
 
 fn conversions<T: Ffi>() {

@@ -760,10 +760,11 @@ fn cases<T: Ffi + FormatsFfi + Reconstruct>(heavy: bool) -> Vec<Case> {
             &[(1, 2)],
             Box::new(|p| unsafe { T::c_rotate(16, t(p[0]), t(p[1]), t(p[2]), 289) }),
         ));
+        // rotate_z moves its input into out and turns it there: in place at any size.
         v.push(case(
             "rotate_z lmax 16",
             vec![input(K, vals(289, 93)), output(K, 289)],
-            &[(0, 1)],
+            &[],
             Box::new(|p| unsafe { T::c_rotate_z(16, T::from_f64(0.7), t(p[0]), t(p[1]), 289) }),
         ));
         v.push(case(
