@@ -5,7 +5,8 @@
 use crate::real::Real;
 
 /// Bands 0..=2 in closed form: `out[..n]` from `input[..n]`, `n = (lmax+1)^2 <= 9`, for the
-/// rotation matrix `r` (exactly orthonormal up to rounding).
+/// rotation matrix `r` (exactly orthonormal up to rounding). Never inlined: in `by_matrix`
+/// its frame and the general path's are then alternatives on the stack, not a sum.
 #[inline(never)]
 pub(super) fn rotate_l2<T: Real>(lmax: usize, r: &[T; 9], input: &[T], out: &mut [T]) {
     let at = |k: usize| input.get(k).copied().unwrap_or(T::ZERO);
