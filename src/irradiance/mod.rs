@@ -398,9 +398,9 @@ pub fn eval_batch_into<'a, T: Real>(
         out,
         |lmax, light, normals, out| {
             if core::mem::size_of::<T>() == 4 {
-                batch_slots::<T, Simd<T, 8>, T>(lmax, light, normals, ordinary, out);
+                batch_slots::<T, Simd<T, 8>, Simd<T, 8>, T>(lmax, light, normals, ordinary, out);
             } else {
-                batch_slots::<T, Simd<T, 4>, T>(lmax, light, normals, ordinary, out);
+                batch_slots::<T, Simd<T, 4>, Simd<T, 4>, T>(lmax, light, normals, ordinary, out);
             }
         },
     )
@@ -457,11 +457,17 @@ pub fn eval_batch_with<'a, T: Real, S: Slot<T> + 'a>(
 /// [`eval_batch`] after its checks (`light` exactly `(lmax+1)^2` long and finite, every
 /// normal valid, `ordinary` = [`l2::all_ordinary`]`(normals)`), into slots: the quadratic
 /// form at `lmax <= 2` when `ordinary`, lanes `V` for `3 <= lmax <= TILE_LMAX` on [`TILED`]
-/// targets (`lmax` the contributing band limit), one normal at a time otherwise. For the C ABI
-/// crate, which instantiates it with its own lanes and output slots; not a stable API.
+/// targets (`lmax` the contributing band limit; lanes `V2` up to `tile::SMALL_LMAX`, where
+/// wider lanes pay), one normal at a time otherwise. For the C ABI crate, which
+/// instantiates it with its own lanes and output slots; not a stable API.
 #[doc(hidden)]
 #[cfg_attr(not(debug_assertions), inline(always))]
-pub fn batch_slots<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
+pub fn batch_slots<
+    T: Real,
+    V: crate::kernels::lane::Lane<T>,
+    V2: crate::kernels::lane::Lane<T>,
+    S: Slot<T>,
+>(
     lmax: usize,
     light: &[T],
     normals: &[[T; 3]],
@@ -485,7 +491,7 @@ pub fn batch_slots<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
         return;
     }
     if TILED && (3..=TILE_LMAX).contains(&lmax) {
-        batch_tiles::<T, V, S>(lmax, light, normals, out);
+        batch_tiles::<T, V, V2, S>(lmax, light, normals, out);
         return;
     }
     // (Every normal is valid; the zero only keeps every slot written.)
@@ -537,7 +543,12 @@ fn batch_l2<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>, const N: usiz
 /// ([`tile::irradiance_near`]), as [`eval`] sums them; the two tiles' scopes do not
 /// overlap, so their stack need not add up.
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn batch_tiles<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
+fn batch_tiles<
+    T: Real,
+    V: crate::kernels::lane::Lane<T>,
+    V2: crate::kernels::lane::Lane<T>,
+    S: Slot<T>,
+>(
     lmax: usize,
     light: &[T],
     normals: &[[T; 3]],
@@ -560,8 +571,8 @@ fn batch_tiles<T: Real, V: crate::kernels::lane::Lane<T>, S: Slot<T>>(
         ($($l:literal)*) => {
             match lmax {
                 $($l => {
-                    let mut t = SmallTile::<V>::new(V::splat(T::ZERO));
-                    tile::irradiance::<T, V, S, _, _>($l, light, &a, normals, out, &mut t, &mut one, wide)
+                    let mut t = SmallTile::<V2>::new(V2::splat(T::ZERO));
+                    tile::irradiance::<T, V2, S, _, _>($l, light, &a, normals, out, &mut t, &mut one, wide)
                 })*
                 _ => {
                     let mut t = Tile::<V>::new(V::splat(T::ZERO));

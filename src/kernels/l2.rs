@@ -368,10 +368,10 @@ pub fn l2_planes<T: Real, S: Slot<T>>(x: &[T], y: &[T], z: &[T], out: &mut [S]) 
     if y.len() != n || z.len() != n {
         return;
     }
-    let Some(mut planes) = split9(out, n) else {
-        return;
-    };
     if !super::tile::TILED {
+        let Some(mut planes) = split9(out, n) else {
+            return;
+        };
         // Microcontrollers: one direction at a time, no chunk of eight (0.6 KiB of soft-float
         // f64 values) and no nine plane iterators on a small stack.
         for (i, ((&xi, &yi), &zi)) in x.iter().zip(y).zip(z).enumerate() {
@@ -383,36 +383,44 @@ pub fn l2_planes<T: Real, S: Slot<T>>(x: &[T], y: &[T], z: &[T], out: &mut [S]) 
         }
         return;
     }
-    let [p0, p1, p2, p3, p4, p5, p6, p7, p8] = planes;
-    let mut planes = [p0, p1, p2, p3, p4, p5, p6, p7, p8].map(|p| p.chunks_exact_mut(LANES));
-    let (xs, ys, zs) = (
-        x.chunks_exact(LANES),
-        y.chunks_exact(LANES),
-        z.chunks_exact(LANES),
-    );
+    // Whole chunks of LANES directions, each plane's slice found from one base and the
+    // plane stride: nine plane iterators would not fit in registers, and their state went
+    // through the stack at every chunk.
+    let Some(out) = out.get_mut(..9 * n) else {
+        return;
+    };
     let tail = n - n % LANES;
-    for ((xc, yc), zc) in xs.zip(ys).zip(zs) {
-        let (Ok(xc), Ok(yc), Ok(zc)) = (xc.try_into(), yc.try_into(), zc.try_into()) else {
+    for i in (0..tail).step_by(LANES) {
+        let (Some(xc), Some(yc), Some(zc)) = (chunk(x, i), chunk(y, i), chunk(z, i)) else {
             return;
         };
         let v = l2_lanes::<T>(xc, yc, zc);
-        for (plane, vals) in planes.iter_mut().zip(&v) {
-            if let Some(dst) = plane.next() {
-                for (d, &val) in dst.iter_mut().zip(vals) {
-                    d.set(val);
-                }
+        for (k, vals) in v.into_iter().enumerate() {
+            if let Some(dst) = out
+                .get_mut(k * n + i..)
+                .and_then(|p| p.first_chunk_mut::<LANES>())
+            {
+                S::set_row(dst, vals);
             }
         }
     }
     // The tail, one direction at a time.
-    let mut planes = planes.map(|p| p.into_remainder());
-    for (j, ((&xi, &yi), &zi)) in x.iter().zip(y).zip(z).skip(tail).enumerate() {
-        for (plane, v) in planes.iter_mut().zip(l2([xi, yi, zi])) {
-            if let Some(d) = plane.get_mut(j) {
+    for i in tail..n {
+        let (Some(&xi), Some(&yi), Some(&zi)) = (x.get(i), y.get(i), z.get(i)) else {
+            return;
+        };
+        for (k, v) in l2([xi, yi, zi]).into_iter().enumerate() {
+            if let Some(d) = out.get_mut(k * n + i) {
                 d.set(v);
             }
         }
     }
+}
+
+/// `LANES` values of `a` from `i`, if there are that many.
+#[inline(always)]
+fn chunk<T>(a: &[T], i: usize) -> Option<&[T; LANES]> {
+    a.get(i..)?.first_chunk::<LANES>()
 }
 
 /// `out[..9n]` as nine planes of `n`, or `None` when it is shorter.

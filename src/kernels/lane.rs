@@ -52,10 +52,28 @@ pub trait Lane<T: Real>:
     /// `rows[i][j] = lane i of tile[j]` for `j < tile.len()` and `i < W`. Writes nothing
     /// unless `rows.len() == W` and every row is exactly `tile.len()` long.
     fn transpose<S: Slot<T>>(tile: &[Self], rows: &mut [&mut [S]]);
+    /// [`transpose`](Lane::transpose) into `W` consecutive rows of `block`: row `i` is
+    /// `block[i n..(i + 1) n]` for `n = tile.len()`. Writes nothing unless `block` is exactly
+    /// `W n` long.
+    #[inline(always)]
+    fn transpose_block<S: Slot<T>>(tile: &[Self], block: &mut [S]) {
+        let n = tile.len();
+        if n == 0 || block.len() != Self::W * n {
+            return;
+        }
+        let mut rows: [&mut [S]; MAX_W] = Default::default();
+        for (r, b) in rows.iter_mut().zip(block.chunks_exact_mut(n)) {
+            *r = b;
+        }
+        if let Some(rows) = rows.get_mut(..Self::W) {
+            Self::transpose(tile, rows);
+        }
+    }
 }
 
-/// Upper bound of [`Lane::W`] (stack buffers of lane values are this long).
-pub const MAX_W: usize = 8;
+/// Upper bound of [`Lane::W`] (stack buffers of lane values are this long): 16 where the
+/// tiled kernels run (the C ABI's AVX2 build pairs registers), 8 elsewhere.
+pub const MAX_W: usize = if super::tile::TILED { 16 } else { 8 };
 
 /// [`Lane`] as an array and loops.
 #[derive(Clone, Copy, Debug)]

@@ -33,7 +33,14 @@
 //! out is [`Lane::transpose`].
 //!
 //! Stack: one [`Tile`], `TILE_CAP + 4 (POLAR_LMAX + 1)` = 647 lane vectors (20.2 KiB for
-//! eight `f32` or four `f64` lanes), held by the caller across tiles.
+//! eight `f32` or four `f64` lanes), held by the caller across tiles; a [`SmallTile`] holds
+//! 165 (10.3 KiB for the sixteen `f32` or eight `f64` lanes, two registers each, that the C
+//! ABI's AVX2 build runs up to [`SMALL_LMAX`]: two chunks per tile give each band's
+//! operations an independent twin, and wider chunks halve the per-chunk cost).
+//!
+//! **Output.** A whole chunk of a tile that holds every band is transposed straight into
+//! its block of `W` consecutive rows ([`Block`]); partial chunks, the ring and the polar
+//! queue (whose rows are scattered) go through a table of rows ([`Rows`]).
 //!
 //! **Debug builds.** The kernels are forced inline only when debug assertions are off: an
 //! unoptimized build keeps a stack slot for every temporary of every inlined band, and the
@@ -171,6 +178,25 @@ impl<T: Real, V: Lane<T>, S: Slot<T>> Sink<T, V> for Rows<'_, '_, S> {
     #[cfg_attr(not(debug_assertions), inline(always))]
     fn take(&mut self, tile: &[V], ks: core::ops::Range<usize>) {
         flush::<T, V, S>(Some(tile), self.rows, ks, self.n, self.count);
+    }
+}
+
+/// A [`Sink`] writing lane `i` to row `i` of `block` (`W` consecutive rows of `n`, `n` the
+/// row length `(lmax+1)^2`), for tiles that hold every band and write them out once (else
+/// nothing is written): one transpose into the block, no row table.
+pub struct Block<'b, S> {
+    /// `W` rows of `n`.
+    pub block: &'b mut [S],
+    /// Row length, `(lmax+1)^2`.
+    pub n: usize,
+}
+
+impl<T: Real, V: Lane<T>, S: Slot<T>> Sink<T, V> for Block<'_, S> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    fn take(&mut self, tile: &[V], ks: core::ops::Range<usize>) {
+        if ks.start == 0 && ks.end == self.n {
+            V::transpose_block(tile, self.block);
+        }
     }
 }
 
@@ -853,12 +879,24 @@ pub fn eval_rows<T: Real, V: Lane<T>, S: Slot<T>, const CAP: usize, const COLS: 
             return;
         };
         let c = normalize_chunk::<T, V>(chunk, thresh);
+        let count = chunk.len();
+        let whole = count == V::W && n <= CAP;
+        if whole {
+            // A whole chunk whose bands the tile holds: written out once, into the block.
+            let mut sink = Block {
+                block: &mut *block,
+                n,
+            };
+            tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Standard, &c.unit, tile, &mut sink);
+            if !c.other() {
+                continue;
+            }
+        }
         let mut rows: [&mut [S]; MAX_W] = Default::default();
         for (r, b) in rows.iter_mut().zip(block.chunks_exact_mut(n.max(1))) {
             *r = b;
         }
-        let count = chunk.len();
-        if let Some(rows) = rows.get_mut(..V::W) {
+        if !whole && let Some(rows) = rows.get_mut(..V::W) {
             let mut sink = Rows { rows, n, count };
             tile_rows::<T, V, _, CAP, COLS>(lmax, Form::Standard, &c.unit, tile, &mut sink);
         }
@@ -1084,11 +1122,26 @@ pub trait Fallback<T, S> {
     fn row(&mut self, lmax: usize, dir: [T; 3], unit: bool, row: &mut [S]);
 }
 
-/// [`eval_rows`] with the dispatch on `lmax` done once, here: each band limit up to
-/// [`SMALL_LMAX`] gets its own unrolled kernel and a [`SmallTile`], the larger ones share
-/// the loop form and a full [`Tile`]. Nothing is written outside `3..=TILE_LMAX`.
+/// [`eval_rows`] with the dispatch on `lmax` done once: [`eval_small_rows`] up to
+/// [`SMALL_LMAX`], [`eval_large_rows`] above.
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub fn eval_batch_rows<T: Real, V: Lane<T>, S: Slot<T>>(
+    lmax: usize,
+    dirs: &[[T; 3]],
+    out: &mut [S],
+    fallback: &mut impl Fallback<T, S>,
+) {
+    if lmax <= SMALL_LMAX {
+        eval_small_rows::<T, V, S>(lmax, dirs, out, fallback);
+    } else {
+        eval_large_rows::<T, V, S>(lmax, dirs, out, fallback);
+    }
+}
+
+/// [`eval_rows`] for `3 <= lmax <= SMALL_LMAX`: each band limit gets its own unrolled
+/// kernel and a [`SmallTile`]. Nothing is written for other band limits.
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub fn eval_small_rows<T: Real, V: Lane<T>, S: Slot<T>>(
     lmax: usize,
     dirs: &[[T; 3]],
     out: &mut [S],
@@ -1101,14 +1154,24 @@ pub fn eval_batch_rows<T: Real, V: Lane<T>, S: Slot<T>>(
                     let mut tile = SmallTile::<V>::new(V::splat(T::ZERO));
                     eval_rows::<T, V, S, _, _>($l, dirs, out, &mut tile, fallback);
                 })*
-                _ => {
-                    let mut tile = Tile::<V>::new(V::splat(T::ZERO));
-                    eval_rows::<T, V, S, TILE_CAP, TILE_COLS>(
-                        lmax, dirs, out, &mut tile, fallback,
-                    );
-                }
+                _ => {}
             }
         };
     }
     small!(3 4 5 6 7 8 9 10);
+}
+
+/// [`eval_rows`] for `SMALL_LMAX < lmax <= TILE_LMAX`, in the loop form and a full
+/// [`Tile`]. Nothing is written for other band limits.
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub fn eval_large_rows<T: Real, V: Lane<T>, S: Slot<T>>(
+    lmax: usize,
+    dirs: &[[T; 3]],
+    out: &mut [S],
+    fallback: &mut impl Fallback<T, S>,
+) {
+    if lmax > SMALL_LMAX {
+        let mut tile = Tile::<V>::new(V::splat(T::ZERO));
+        eval_rows::<T, V, S, TILE_CAP, TILE_COLS>(lmax, dirs, out, &mut tile, fallback);
+    }
 }

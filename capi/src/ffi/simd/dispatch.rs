@@ -183,8 +183,8 @@ pub(crate) fn l2_rows<T: Real>(dirs: &[[T; 3]], out: &mut [MaybeUninit<T>]) {
 
 /// The basis at `dirs[i] / |dirs[i]|` into row `i` of `out` for `3 <= lmax <= TILE_LMAX` (the
 /// tiled kernels of `spharm::internal::kernels::tile`, `spharm::eval`'s bits): with AVX2 +
-/// FMA in eight `f32` or four `f64` lanes of [`super::lanes`], else the baseline build's
-/// arrays. Every direction must be valid (the caller checked).
+/// FMA in sixteen `f32` or eight `f64` lanes of [`super::lanes`] (two registers) up to
+/// `SMALL_LMAX` and in eight or four above, else the baseline build's arrays. Every direction must be valid (the caller checked).
 pub(crate) fn eval_rows<T: Real>(lmax: usize, dirs: &[[T; 3]], out: &mut [MaybeUninit<T>]) {
     #[cfg(target_arch = "x86_64")]
     if x86::avx2() {
@@ -224,14 +224,17 @@ pub(crate) fn eval_rows<T: Real>(lmax: usize, dirs: &[[T; 3]], out: &mut [MaybeU
 #[target_feature(enable = "avx2,fma")]
 fn eval_rows_f32_avx2(lmax: usize, dirs: &[[f32; 3]], out: &mut [MaybeUninit<f32>]) {
     let fallback = &mut spharm::internal::OneDirection;
-    k::tile::eval_batch_rows::<f32, super::lanes::F32x8, _>(lmax, dirs, out, fallback);
+    // Two chunks per tile where the bands are few (the recurrence's latency dominates).
+    k::tile::eval_small_rows::<f32, super::lanes::F32x16, _>(lmax, dirs, out, fallback);
+    k::tile::eval_large_rows::<f32, super::lanes::F32x8, _>(lmax, dirs, out, fallback);
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn eval_rows_f64_avx2(lmax: usize, dirs: &[[f64; 3]], out: &mut [MaybeUninit<f64>]) {
     let fallback = &mut spharm::internal::OneDirection;
-    k::tile::eval_batch_rows::<f64, super::lanes::F64x4, _>(lmax, dirs, out, fallback);
+    k::tile::eval_small_rows::<f64, super::lanes::F64x8, _>(lmax, dirs, out, fallback);
+    k::tile::eval_large_rows::<f64, super::lanes::F64x4, _>(lmax, dirs, out, fallback);
 }
 
 /// Irradiance at many normals (`spharm::internal::irradiance_batch_slots`: the basis
@@ -279,11 +282,11 @@ pub(crate) fn irradiance_rows<T: Real, S: k::Slot<T>>(
         return;
     }
     if core::mem::size_of::<T>() == 4 {
-        spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 8>, S>(
+        spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 8>, k::lane::Simd<T, 8>, S>(
             lmax, light, normals, ordinary, out,
         );
     } else {
-        spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 4>, S>(
+        spharm::internal::irradiance_batch_slots::<T, k::lane::Simd<T, 4>, k::lane::Simd<T, 4>, S>(
             lmax, light, normals, ordinary, out,
         );
     }
@@ -298,9 +301,13 @@ fn irradiance_f32_avx2(
     ordinary: bool,
     out: &mut [MaybeUninit<f32>],
 ) {
-    spharm::internal::irradiance_batch_slots::<f32, super::lanes::F32x8, MaybeUninit<f32>>(
-        lmax, light, normals, ordinary, out,
-    );
+    // Two chunks per tile up to SMALL_LMAX, as for the basis rows.
+    spharm::internal::irradiance_batch_slots::<
+        f32,
+        super::lanes::F32x8,
+        super::lanes::F32x16,
+        MaybeUninit<f32>,
+    >(lmax, light, normals, ordinary, out);
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -312,9 +319,12 @@ fn irradiance_f64_avx2(
     ordinary: bool,
     out: &mut [MaybeUninit<f64>],
 ) {
-    spharm::internal::irradiance_batch_slots::<f64, super::lanes::F64x4, MaybeUninit<f64>>(
-        lmax, light, normals, ordinary, out,
-    );
+    spharm::internal::irradiance_batch_slots::<
+        f64,
+        super::lanes::F64x4,
+        super::lanes::F64x8,
+        MaybeUninit<f64>,
+    >(lmax, light, normals, ordinary, out);
 }
 
 /// [`k::l2_planes`].
@@ -663,6 +673,49 @@ mod tests {
             }
         }
         assert!(avx2(&[]));
+    }
+
+    /// The tiled rows (`3 <= lmax <= TILE_LMAX`; two chunks per tile up to `SMALL_LMAX` on
+    /// the AVX2 path) equal `spharm::eval` bit for bit on both paths, at every count around
+    /// the lane widths, for ordinary, polar, near-pole and extreme-length directions.
+    #[test]
+    fn tiled_rows_equal_eval_bit_for_bit_on_both_paths() {
+        fn case<T: Real>(lmax: usize, dirs: &[[T; 3]]) {
+            let n = (lmax + 1) * (lmax + 1);
+            let (a, b) = both(|| {
+                let mut out = std::vec![MaybeUninit::new(T::from_f64(7.0)); dirs.len() * n];
+                eval_rows(lmax, dirs, &mut out);
+                bits(&out)
+            });
+            for (i, &d) in dirs.iter().enumerate() {
+                let mut want = std::vec![T::ZERO; n];
+                spharm::eval(lmax, d, &mut want).unwrap();
+                let want: Vec<u64> = want.iter().map(|v| v.to_f64().to_bits()).collect();
+                let rows = i * n..(i + 1) * n;
+                assert_eq!(
+                    a[rows.clone()],
+                    want[..],
+                    "baseline lmax {lmax} dir {i} {d:?}"
+                );
+                assert_eq!(b[rows], want[..], "detected lmax {lmax} dir {i} {d:?}");
+            }
+        }
+        let mut pool = normalizing_dirs();
+        pool.extend([
+            [0.01, -0.02, 1.0],
+            [3e-3, 1e-3, -0.9],
+            [1e-20, 0.0, 1.0],
+            [0.0, 1e-30, -2.0],
+            [1e30, -2e30, 5e29],
+            [1e-30, 3e-31, -2e-30],
+        ]);
+        let p64: Vec<[f64; 3]> = pool.iter().map(|d| d.map(f64::from)).collect();
+        for lmax in (3..=12).chain([16, 33]) {
+            for len in [1, 3, 4, 7, 8, 9, 15, 16, 17, 31, 33, pool.len()] {
+                case::<f32>(lmax, &pool[pool.len() - len..]);
+                case::<f64>(lmax, &p64[p64.len() - len..]);
+            }
+        }
     }
 
     // E(n) = sum_{l,m} A_hat_l L_lm Y_lm(n): on both paths, at every band limit the kernels

@@ -165,57 +165,93 @@ impl Lane<f32> for F32x8 {
     }
     #[inline(always)]
     fn transpose<S: Slot<f32>>(tile: &[Self], rows: &mut [&mut [S]]) {
-        let n = tile.len();
-        let Ok(rows) = <&mut [&mut [S]; 8]>::try_from(rows) else {
-            return;
-        };
-        if rows.iter().any(|r| r.len() != n) {
-            return;
-        }
-        let p: [*mut f32; 8] = core::array::from_fn(|i| ptr(rows[i]));
-        let mut j = 0;
-        while j + 8 <= n {
-            // SAFETY: tile[j..j+8] exist; each row has n >= j + 8 floats.
-            unsafe {
-                let zero = _mm256_setzero_ps();
-                let r = t8(core::array::from_fn(|t| {
-                    tile.get(j + t).map_or(zero, |v| v.0)
-                }));
-                for i in 0..8 {
-                    _mm256_storeu_ps(p[i].add(j), r[i]);
-                }
+        transpose_f32(tile.len(), |j| tile.get(j).map(|v| v.0), rows);
+    }
+    #[inline(always)]
+    fn transpose_block<S: Slot<f32>>(tile: &[Self], block: &mut [S]) {
+        transpose_block_f32(tile.len(), |j| tile.get(j).map(|v| v.0), block);
+    }
+}
+
+/// `rows[i][j] = lane i of at(j)` for `j < n`, `i < 8` (`at(j)` is `Some` for `j < n`);
+/// nothing unless there are 8 rows, each exactly `n` long.
+#[inline(always)]
+fn transpose_f32<S: Slot<f32>>(
+    n: usize,
+    at: impl Fn(usize) -> Option<__m256>,
+    rows: &mut [&mut [S]],
+) {
+    let Ok(rows) = <&mut [&mut [S]; 8]>::try_from(rows) else {
+        return;
+    };
+    if rows.iter().any(|r| r.len() != n) {
+        return;
+    }
+    let p: [*mut f32; 8] = core::array::from_fn(|i| ptr(rows[i]));
+    // SAFETY: each of the 8 rows holds exactly n floats.
+    unsafe { store_f32(n, at, p) };
+}
+
+/// [`transpose_f32`] into the 8 consecutive rows of `block` (exactly `8 n` long, else
+/// nothing is written).
+#[inline(always)]
+fn transpose_block_f32<S: Slot<f32>>(
+    n: usize,
+    at: impl Fn(usize) -> Option<__m256>,
+    block: &mut [S],
+) {
+    if block.len() != 8 * n {
+        return;
+    }
+    let base = ptr(block);
+    // SAFETY: row i starts at i n < 8 n, inside the block.
+    let p: [*mut f32; 8] = core::array::from_fn(|i| unsafe { base.add(i * n) });
+    // SAFETY: each row has n floats, the rows do not overlap.
+    unsafe { store_f32(n, at, p) };
+}
+
+/// The transposed values into the rows at `p`: row `i` gets lane `i` of `at(j)` at `j`.
+///
+/// # Safety
+/// Each `p[i]` points to `n` writable floats, the 8 rows disjoint; AVX2 is available.
+#[inline(always)]
+unsafe fn store_f32(n: usize, at: impl Fn(usize) -> Option<__m256>, p: [*mut f32; 8]) {
+    let mut j = 0;
+    while j + 8 <= n {
+        // SAFETY: each row has n >= j + 8 floats (the caller's contract).
+        unsafe {
+            let zero = _mm256_setzero_ps();
+            let r = t8(core::array::from_fn(|t| at(j + t).unwrap_or(zero)));
+            for i in 0..8 {
+                _mm256_storeu_ps(p[i].add(j), r[i]);
             }
-            j += 8;
         }
-        if j < n && n >= 8 {
-            // The last block ends at n and overlaps the previous one (same values again):
-            // no masked store, nothing past the row.
-            let j = n - 8;
-            // SAFETY: tile[j..n] exist; each row has n floats.
-            unsafe {
-                let zero = _mm256_setzero_ps();
-                let r = t8(core::array::from_fn(|t| {
-                    tile.get(j + t).map_or(zero, |v| v.0)
-                }));
-                for i in 0..8 {
-                    _mm256_storeu_ps(p[i].add(j), r[i]);
-                }
+        j += 8;
+    }
+    if j < n && n >= 8 {
+        // The last block ends at n and overlaps the previous one (same values again):
+        // no masked store, nothing past the row.
+        let j = n - 8;
+        // SAFETY: each row has n floats.
+        unsafe {
+            let zero = _mm256_setzero_ps();
+            let r = t8(core::array::from_fn(|t| at(j + t).unwrap_or(zero)));
+            for i in 0..8 {
+                _mm256_storeu_ps(p[i].add(j), r[i]);
             }
-            return;
         }
-        let rest = n - j;
-        if rest > 0 {
-            // SAFETY: tile[j..n] exist; the masked stores write rows[i][j..n] only.
-            unsafe {
-                let zero = _mm256_setzero_ps();
-                let r = t8(core::array::from_fn(|t| {
-                    tile.get(j + t).map_or(zero, |v| v.0)
-                }));
-                let idx = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-                let mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(rest as i32), idx);
-                for i in 0..8 {
-                    _mm256_maskstore_ps(p[i].add(j), mask, r[i]);
-                }
+        return;
+    }
+    let rest = n - j;
+    if rest > 0 {
+        // SAFETY: the masked stores write rows[i][j..n] only.
+        unsafe {
+            let zero = _mm256_setzero_ps();
+            let r = t8(core::array::from_fn(|t| at(j + t).unwrap_or(zero)));
+            let idx = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+            let mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(rest as i32), idx);
+            for i in 0..8 {
+                _mm256_maskstore_ps(p[i].add(j), mask, r[i]);
             }
         }
     }
@@ -343,56 +379,92 @@ impl Lane<f64> for F64x4 {
     }
     #[inline(always)]
     fn transpose<S: Slot<f64>>(tile: &[Self], rows: &mut [&mut [S]]) {
-        let n = tile.len();
-        let Ok(rows) = <&mut [&mut [S]; 4]>::try_from(rows) else {
-            return;
-        };
-        if rows.iter().any(|r| r.len() != n) {
-            return;
-        }
-        let p: [*mut f64; 4] = core::array::from_fn(|i| ptr(rows[i]));
-        let mut j = 0;
-        while j + 4 <= n {
-            // SAFETY: tile[j..j+4] exist; each row has n >= j + 4 doubles.
-            unsafe {
-                let zero = _mm256_setzero_pd();
-                let r = t4(core::array::from_fn(|t| {
-                    tile.get(j + t).map_or(zero, |v| v.0)
-                }));
-                for i in 0..4 {
-                    _mm256_storeu_pd(p[i].add(j), r[i]);
-                }
+        transpose_f64(tile.len(), |j| tile.get(j).map(|v| v.0), rows);
+    }
+    #[inline(always)]
+    fn transpose_block<S: Slot<f64>>(tile: &[Self], block: &mut [S]) {
+        transpose_block_f64(tile.len(), |j| tile.get(j).map(|v| v.0), block);
+    }
+}
+
+/// `rows[i][j] = lane i of at(j)` for `j < n`, `i < 4` (`at(j)` is `Some` for `j < n`);
+/// nothing unless there are 4 rows, each exactly `n` long.
+#[inline(always)]
+fn transpose_f64<S: Slot<f64>>(
+    n: usize,
+    at: impl Fn(usize) -> Option<__m256d>,
+    rows: &mut [&mut [S]],
+) {
+    let Ok(rows) = <&mut [&mut [S]; 4]>::try_from(rows) else {
+        return;
+    };
+    if rows.iter().any(|r| r.len() != n) {
+        return;
+    }
+    let p: [*mut f64; 4] = core::array::from_fn(|i| ptr(rows[i]));
+    // SAFETY: each of the 4 rows holds exactly n doubles.
+    unsafe { store_f64(n, at, p) };
+}
+
+/// [`transpose_f64`] into the 4 consecutive rows of `block` (exactly `4 n` long, else
+/// nothing is written).
+#[inline(always)]
+fn transpose_block_f64<S: Slot<f64>>(
+    n: usize,
+    at: impl Fn(usize) -> Option<__m256d>,
+    block: &mut [S],
+) {
+    if block.len() != 4 * n {
+        return;
+    }
+    let base = ptr(block);
+    // SAFETY: row i starts at i n < 4 n, inside the block.
+    let p: [*mut f64; 4] = core::array::from_fn(|i| unsafe { base.add(i * n) });
+    // SAFETY: each row has n doubles, the rows do not overlap.
+    unsafe { store_f64(n, at, p) };
+}
+
+/// The transposed values into the rows at `p`: row `i` gets lane `i` of `at(j)` at `j`.
+///
+/// # Safety
+/// Each `p[i]` points to `n` writable doubles, the 4 rows disjoint; AVX2 is available.
+#[inline(always)]
+unsafe fn store_f64(n: usize, at: impl Fn(usize) -> Option<__m256d>, p: [*mut f64; 4]) {
+    let mut j = 0;
+    while j + 4 <= n {
+        // SAFETY: each row has n >= j + 4 doubles (the caller's contract).
+        unsafe {
+            let zero = _mm256_setzero_pd();
+            let r = t4(core::array::from_fn(|t| at(j + t).unwrap_or(zero)));
+            for i in 0..4 {
+                _mm256_storeu_pd(p[i].add(j), r[i]);
             }
-            j += 4;
         }
-        if j < n && n >= 4 {
-            // The last block ends at n and overlaps the previous one (same values again).
-            let j = n - 4;
-            // SAFETY: tile[j..n] exist; each row has n doubles.
-            unsafe {
-                let zero = _mm256_setzero_pd();
-                let r = t4(core::array::from_fn(|t| {
-                    tile.get(j + t).map_or(zero, |v| v.0)
-                }));
-                for i in 0..4 {
-                    _mm256_storeu_pd(p[i].add(j), r[i]);
-                }
+        j += 4;
+    }
+    if j < n && n >= 4 {
+        // The last block ends at n and overlaps the previous one (same values again).
+        let j = n - 4;
+        // SAFETY: tile[j..n] exist; each row has n doubles.
+        unsafe {
+            let zero = _mm256_setzero_pd();
+            let r = t4(core::array::from_fn(|t| at(j + t).unwrap_or(zero)));
+            for i in 0..4 {
+                _mm256_storeu_pd(p[i].add(j), r[i]);
             }
-            return;
         }
-        let rest = n - j;
-        if rest > 0 {
-            // SAFETY: tile[j..n] exist; the masked stores write rows[i][j..n] only.
-            unsafe {
-                let zero = _mm256_setzero_pd();
-                let r = t4(core::array::from_fn(|t| {
-                    tile.get(j + t).map_or(zero, |v| v.0)
-                }));
-                let idx = _mm256_setr_epi64x(0, 1, 2, 3);
-                let mask = _mm256_cmpgt_epi64(_mm256_set1_epi64x(rest as i64), idx);
-                for i in 0..4 {
-                    _mm256_maskstore_pd(p[i].add(j), mask, r[i]);
-                }
+        return;
+    }
+    let rest = n - j;
+    if rest > 0 {
+        // SAFETY: the masked stores write rows[i][j..n] only.
+        unsafe {
+            let zero = _mm256_setzero_pd();
+            let r = t4(core::array::from_fn(|t| at(j + t).unwrap_or(zero)));
+            let idx = _mm256_setr_epi64x(0, 1, 2, 3);
+            let mask = _mm256_cmpgt_epi64(_mm256_set1_epi64x(rest as i64), idx);
+            for i in 0..4 {
+                _mm256_maskstore_pd(p[i].add(j), mask, r[i]);
             }
         }
     }
@@ -415,3 +487,111 @@ unsafe fn t4(m: [__m256d; 4]) -> [__m256d; 4] {
         ]
     }
 }
+
+/// Two lane vectors as one of twice the width: two chunks of directions run through a
+/// tile together, so that each band's operations have an independent twin to overlap with
+/// (a tile of one register per value waits on the latency of the recurrence).
+macro_rules! pair {
+    ($ty:ident, $half:ident, $t:ty, $hw:literal, $transpose:ident, $block:ident) => {
+        impl Add for $ty {
+            type Output = Self;
+            #[inline(always)]
+            fn add(self, o: Self) -> Self {
+                $ty(self.0 + o.0, self.1 + o.1)
+            }
+        }
+        impl Sub for $ty {
+            type Output = Self;
+            #[inline(always)]
+            fn sub(self, o: Self) -> Self {
+                $ty(self.0 - o.0, self.1 - o.1)
+            }
+        }
+        impl Mul for $ty {
+            type Output = Self;
+            #[inline(always)]
+            fn mul(self, o: Self) -> Self {
+                $ty(self.0 * o.0, self.1 * o.1)
+            }
+        }
+        impl Div for $ty {
+            type Output = Self;
+            #[inline(always)]
+            fn div(self, o: Self) -> Self {
+                $ty(self.0 / o.0, self.1 / o.1)
+            }
+        }
+        impl Lane<$t> for $ty {
+            const W: usize = 2 * $hw;
+            #[inline(always)]
+            fn splat(v: $t) -> Self {
+                let h = $half::splat(v);
+                $ty(h, h)
+            }
+            #[inline(always)]
+            fn load(a: &[$t], pad: $t) -> Self {
+                $ty(
+                    $half::load(a, pad),
+                    $half::load(a.get($hw..).unwrap_or(&[]), pad),
+                )
+            }
+            #[inline(always)]
+            fn store(self, a: &mut [$t]) {
+                self.0.store(a);
+                if let Some(rest) = a.get_mut($hw..) {
+                    self.1.store(rest);
+                }
+            }
+            #[inline(always)]
+            fn inv_sqrt(self) -> Self {
+                $ty(self.0.inv_sqrt(), self.1.inv_sqrt())
+            }
+            #[inline(always)]
+            fn rsqrt_seed(self) -> Self {
+                $ty(self.0.rsqrt_seed(), self.1.rsqrt_seed())
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                $ty(self.0.abs(), self.1.abs())
+            }
+            #[inline(always)]
+            fn lt_mask(self, o: Self) -> u32 {
+                self.0.lt_mask(o.0) | (self.1.lt_mask(o.1) << $hw)
+            }
+            #[inline(always)]
+            fn deinterleave(d: &[[$t; 3]]) -> [Self; 3] {
+                let [x0, y0, z0] = $half::deinterleave(d);
+                let [x1, y1, z1] = $half::deinterleave(d.get($hw..).unwrap_or(&[]));
+                [$ty(x0, x1), $ty(y0, y1), $ty(z0, z1)]
+            }
+            #[inline(always)]
+            fn transpose<S: Slot<$t>>(tile: &[Self], rows: &mut [&mut [S]]) {
+                let n = tile.len();
+                if rows.len() != 2 * $hw || rows.iter().any(|r| r.len() != n) {
+                    return;
+                }
+                let (lo, hi) = rows.split_at_mut($hw);
+                $transpose(n, |j| tile.get(j).map(|v| (v.0).0), lo);
+                $transpose(n, |j| tile.get(j).map(|v| (v.1).0), hi);
+            }
+            #[inline(always)]
+            fn transpose_block<S: Slot<$t>>(tile: &[Self], block: &mut [S]) {
+                let n = tile.len();
+                if let Some((lo, hi)) = block.split_at_mut_checked($hw * n) {
+                    $block(n, |j| tile.get(j).map(|v| (v.0).0), lo);
+                    $block(n, |j| tile.get(j).map(|v| (v.1).0), hi);
+                }
+            }
+        }
+    };
+}
+
+/// Sixteen `f32` lanes as two [`F32x8`].
+#[derive(Clone, Copy)]
+pub struct F32x16(F32x8, F32x8);
+/// Eight `f64` lanes as two [`F64x4`].
+#[derive(Clone, Copy)]
+pub struct F64x8(F64x4, F64x4);
+
+pair!(F32x16, F32x8, f32, 8, transpose_f32, transpose_block_f32);
+pair!(F64x8, F64x4, f64, 4, transpose_f64, transpose_block_f64);
