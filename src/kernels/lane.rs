@@ -61,9 +61,15 @@ pub trait Lane<T: Real>:
         if n == 0 || block.len() != Self::W * n {
             return;
         }
+        // Split off row by row: `chunks_exact_mut` would keep a panic path (its chunk size
+        // is checked for zero) in the C ABI's exports.
         let mut rows: [&mut [S]; MAX_W] = Default::default();
-        for (r, b) in rows.iter_mut().zip(block.chunks_exact_mut(n)) {
-            *r = b;
+        let mut rest = block;
+        for r in rows.iter_mut().take(Self::W) {
+            let Some((row, tail)) = rest.split_at_mut_checked(n) else {
+                return;
+            };
+            (*r, rest) = (row, tail);
         }
         if let Some(rows) = rows.get_mut(..Self::W) {
             Self::transpose(tile, rows);
@@ -105,7 +111,13 @@ impl<T: Real, const W: usize> Lane<T> for Simd<T, W> {
 
     #[inline(always)]
     fn load(a: &[T], pad: T) -> Self {
-        Simd(core::array::from_fn(|i| a.get(i).copied().unwrap_or(pad)))
+        // A loop, not `array::from_fn`: called from many sites, `from_fn` is kept out of
+        // line, and the C ABI's no-panic check then cannot see that the call never unwinds.
+        let mut v = [pad; W];
+        for (d, &s) in v.iter_mut().zip(a) {
+            *d = s;
+        }
+        Simd(v)
     }
 
     #[inline(always)]
@@ -141,8 +153,12 @@ impl<T: Real, const W: usize> Lane<T> for Simd<T, W> {
 
     #[inline(always)]
     fn deinterleave(d: &[[T; 3]]) -> [Self; 3] {
-        let c = |j: usize, pad: T| Simd(core::array::from_fn(|i| d.get(i).map_or(pad, |v| v[j])));
-        [c(0, T::ZERO), c(1, T::ZERO), c(2, T::ONE)]
+        // Loops, as in `load`.
+        let (mut x, mut y, mut z) = ([T::ZERO; W], [T::ZERO; W], [T::ONE; W]);
+        for (((x, y), z), &[dx, dy, dz]) in x.iter_mut().zip(&mut y).zip(&mut z).zip(d) {
+            (*x, *y, *z) = (dx, dy, dz);
+        }
+        [Simd(x), Simd(y), Simd(z)]
     }
 
     #[inline(always)]

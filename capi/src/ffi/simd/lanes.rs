@@ -570,7 +570,9 @@ macro_rules! pair {
                 if rows.len() != 2 * $hw || rows.iter().any(|r| r.len() != n) {
                     return;
                 }
-                let (lo, hi) = rows.split_at_mut($hw);
+                let Some((lo, hi)) = rows.split_at_mut_checked($hw) else {
+                    return;
+                };
                 $transpose(n, |j| tile.get(j).map(|v| (v.0).0), lo);
                 $transpose(n, |j| tile.get(j).map(|v| (v.1).0), hi);
             }
