@@ -147,6 +147,11 @@ pub mod internal {
         pub use crate::kernels::l2::*;
         pub use crate::kernels::lanes::*;
         pub use crate::kernels::{lane, tile};
+
+        /// The l <= 2 lane kernels the C ABI instantiates with its AVX2 lanes.
+        pub mod l2_lanes {
+            pub use crate::kernels::l2_lanes::{all_ordinary, rows_normalized};
+        }
     }
 }
 

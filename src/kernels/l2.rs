@@ -105,25 +105,8 @@ pub fn l2_normalized_r2<T: Real>(dir: [T; 3], r2: T) -> [T; 9] {
     if !HARDWARE_SQRT {
         return l2_scaled(dir, rsqrt(r2));
     }
-    let [x, y, z] = dir;
     let inv_r2 = T::ONE / r2;
-    let inv_r = r2.sqrt() * inv_r2;
-    let c1 = T::from_f64(C1) * inv_r;
-    let c2 = T::from_f64(C2) * inv_r2;
-    let c20 = T::from_f64(C20);
-    let c22 = T::from_f64(C22) * inv_r2;
-    let three = T::from_f64(3.0);
-    [
-        T::from_f64(C00),
-        c1 * y,
-        c1 * z,
-        c1 * x,
-        c2 * (x * y),
-        c2 * (y * z),
-        c20 * (three * (z * z) * inv_r2 - T::ONE),
-        c2 * (x * z),
-        c22 * ((x - y) * (x + y)),
-    ]
+    l2_scaled_in(dir, r2.sqrt() * inv_r2, inv_r2, T::Y00, T::from_f64)
 }
 
 /// The range `[2^-SCALE_STEP, 2^SCALE_STEP]` of squared norms that [`safe_norm2`] accepts,
@@ -317,21 +300,32 @@ fn store<T: Real, S: Slot<T>, const N: usize>(row: &mut [S], v: [T; N]) {
 /// The l <= 2 basis at `dir / |dir|` given `inv_r = 1/|dir|`.
 #[inline(always)]
 fn l2_scaled<T: Real>(dir: [T; 3], inv_r: T) -> [T; 9] {
+    l2_scaled_in(dir, inv_r, inv_r * inv_r, T::Y00, T::from_f64)
+}
+
+/// The l <= 2 basis at `dir / |dir|` given `inv_r = 1/|dir|` and `inv_r2 = 1/|dir|^2`, in
+/// any arithmetic (`T`, or lane vectors holding one direction per lane: the same operations
+/// in the same order, so the same bits), with `k(c)` the constant `c` rounded to `T` (and
+/// splat) and `y00` = `Y_00`.
+#[inline(always)]
+pub fn l2_scaled_in<U>(dir: [U; 3], inv_r: U, inv_r2: U, y00: U, k: impl Fn(f64) -> U) -> [U; 9]
+where
+    U: Copy + Add<Output = U> + Sub<Output = U> + Mul<Output = U>,
+{
     let [x, y, z] = dir;
-    let inv_r2 = inv_r * inv_r;
-    let c1 = T::from_f64(C1) * inv_r;
-    let c2 = T::from_f64(C2) * inv_r2;
-    let c20 = T::from_f64(C20);
-    let c22 = T::from_f64(C22) * inv_r2;
-    let three = T::from_f64(3.0);
+    let c1 = k(C1) * inv_r;
+    let c2 = k(C2) * inv_r2;
+    let c20 = k(C20);
+    let c22 = k(C22) * inv_r2;
+    let three = k(3.0);
     [
-        T::Y00,
+        y00,
         c1 * y,
         c1 * z,
         c1 * x,
         c2 * (x * y),
         c2 * (y * z),
-        c20 * (three * (z * z) * inv_r2 - T::ONE),
+        c20 * (three * (z * z) * inv_r2 - k(1.0)),
         c2 * (x * z),
         c22 * ((x - y) * (x + y)),
     ]

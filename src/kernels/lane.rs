@@ -31,6 +31,8 @@ pub trait Lane<T: Real>:
     fn store(self, a: &mut [T]);
     /// `1 / sqrt(v)` per lane: `T::ONE / v.sqrt()`.
     fn inv_sqrt(self) -> Self;
+    /// `sqrt(v)` per lane, correctly rounded.
+    fn sqrt(self) -> Self;
     /// The seed of [`rsqrt`](super::l2::rsqrt) per lane: `from_bits(MAGIC - to_bits(v) / 2)`
     /// with [`RSQRT_MAGIC_F32`](super::l2::RSQRT_MAGIC_F32) or
     /// [`RSQRT_MAGIC_F64`](super::l2::RSQRT_MAGIC_F64).
@@ -130,6 +132,11 @@ impl<T: Real, const W: usize> Lane<T> for Simd<T, W> {
     #[inline(always)]
     fn inv_sqrt(self) -> Self {
         Simd(self.0.map(|v| T::ONE / v.sqrt()))
+    }
+
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        Simd(self.0.map(|v| v.sqrt()))
     }
 
     #[inline(always)]

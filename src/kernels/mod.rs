@@ -7,8 +7,8 @@
 //! time under `#[target_feature(enable = "avx2,fma")]`, with its own AVX2 lane vectors.
 //!
 //! - [`l2`]: bands `l <= 2` (closed forms), rows, planes and RGB irradiance;
-//! - [`l2_lanes`]: the same closed forms in lane vectors (the irradiance polynomial), equal
-//!   to them bit for bit;
+//! - [`l2_lanes`]: the same closed forms in lane vectors (the irradiance polynomial and the
+//!   normalizing rows), equal to them bit for bit;
 //! - [`lane`]: the lane-vector trait the kernels are written over, and its array form;
 //! - [`tile`]: the recurrence for `3 <= lmax <= 64`, band by band over a stack tile of
 //!   lanes, transposed into rows, with `eval`'s arithmetic (rows equal bit for bit);

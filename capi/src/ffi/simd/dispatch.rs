@@ -11,8 +11,11 @@
 //! The AVX2 build is used where it is faster on the machines measured (validation, planar
 //! output, RGB irradiance). For row (AoS) output of the basis the compiler's 256-bit
 //! shuffles lose to its 128-bit ones, so the generic row kernels run the baseline build;
-//! in `f32` with AVX2 + FMA the rows come from the hand-written intrinsic kernels of
-//! `avx2` instead (explicit de-interleave and transpose).
+//! with AVX2 + FMA the l <= 2 rows come instead from the hand-written intrinsic kernels of
+//! `avx2` (`f32`) and from the lane kernel `l2_lanes::rows_normalized` over
+//! [`super::lanes::F64x4`] (`f64`): explicit de-interleave and transpose, `spharm::eval`'s
+//! square root and division, so `eval`'s bits (the baseline build's rows use the
+//! multiply-only `rsqrt`, within 4 ulp of them).
 //!
 //! `SPHARM_SIMD=baseline` in the environment (read once, hosted builds only) forces the
 //! baseline path, for benchmarks and tests; off x86-64 everything is the baseline build.
@@ -95,8 +98,9 @@ macro_rules! dispatch {
     }};
 }
 
-/// [`k::all_ordinary`]: every direction takes the fast normalizing path (for `f32` with
-/// AVX2 + FMA, the intrinsic `avx2::all_ordinary_f32`, the same answer).
+/// [`k::all_ordinary`]: every direction takes the fast normalizing path (with AVX2 + FMA,
+/// the intrinsic `avx2::all_ordinary_f32` in `f32` and the lane form in `f64`: the same
+/// answer).
 pub(crate) fn all_ordinary<T: Real>(dirs: &[[T; 3]]) -> bool {
     #[cfg(target_arch = "x86_64")]
     if core::mem::size_of::<T>() == 4 && x86::avx2() {
@@ -107,37 +111,56 @@ pub(crate) fn all_ordinary<T: Real>(dirs: &[[T; 3]]) -> bool {
             return super::avx2::all_ordinary_f32(d);
         }
     }
+    #[cfg(target_arch = "x86_64")]
+    if core::mem::size_of::<T>() == 8 && x86::avx2() {
+        // SAFETY: as above, an 8-byte `T` is f64.
+        unsafe {
+            let d = core::slice::from_raw_parts(dirs.as_ptr().cast::<[f64; 3]>(), dirs.len());
+            return all_ordinary_f64_avx2(d);
+        }
+    }
     dispatch!(avx2, k::all_ordinary::<T>, (dirs: &[[T; 3]]) -> bool)
 }
 
-/// Directions and output rows in `f32`.
+/// [`k::all_ordinary`] in `f64`, four directions per step in AVX2 registers (the same
+/// answer; the compiler's own vectorization of the scalar test spills its shuffles).
 #[cfg(target_arch = "x86_64")]
-type F32Rows<'a> = (&'a [[f32; 3]], &'a mut [MaybeUninit<f32>]);
+#[target_feature(enable = "avx2,fma")]
+fn all_ordinary_f64_avx2(dirs: &[[f64; 3]]) -> bool {
+    k::l2_lanes::all_ordinary::<f64, super::lanes::F64x4>(dirs)
+}
 
-/// `dirs` and `out` as `f32` when `T` is `f32` and the CPU has AVX2 and FMA: the case of
-/// the hand-written kernels in `avx2`.
+/// Directions and output rows in `U`.
+#[cfg(target_arch = "x86_64")]
+type Rows<'a, U> = (&'a [[U; 3]], &'a mut [MaybeUninit<U>]);
+
+/// `dirs` and `out` as `U` when `T` is `U` and the CPU has AVX2 and FMA: the case of the
+/// hand-written kernels (`f32`) and of the lane kernels over [`super::lanes`] (`f64`).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn avx2_f32<'a, T: Real>(dirs: &'a [[T; 3]], out: &'a mut [MaybeUninit<T>]) -> Option<F32Rows<'a>> {
-    if core::mem::size_of::<T>() != 4 || !x86::avx2() {
+fn avx2_as<'a, U: Real, T: Real>(
+    dirs: &'a [[T; 3]],
+    out: &'a mut [MaybeUninit<T>],
+) -> Option<Rows<'a, U>> {
+    if core::mem::size_of::<T>() != core::mem::size_of::<U>() || !x86::avx2() {
         return None;
     }
-    // SAFETY: `Real` is sealed and implemented for f32 and f64 only, so a 4-byte `T` is
-    // f32: the casts keep type, length, lifetime and provenance.
+    // SAFETY: `Real` is sealed and implemented for f32 and f64 only, so `T` and `U` of one
+    // size are one type: the casts keep type, length, lifetime and provenance.
     unsafe {
         Some((
-            core::slice::from_raw_parts(dirs.as_ptr().cast::<[f32; 3]>(), dirs.len()),
-            core::slice::from_raw_parts_mut(out.as_mut_ptr().cast::<MaybeUninit<f32>>(), out.len()),
+            core::slice::from_raw_parts(dirs.as_ptr().cast::<[U; 3]>(), dirs.len()),
+            core::slice::from_raw_parts_mut(out.as_mut_ptr().cast::<MaybeUninit<U>>(), out.len()),
         ))
     }
 }
 
-/// [`k::l2_rows_normalized`] with rows of `N` (1, 4 or 9: `lmax` 0, 1 or 2): for `f32` rows
-/// of 9 or 4 with AVX2 + FMA, the hand-written intrinsic kernels
-/// `avx2::l2_rows_normalized_f32` and `avx2::l1_rows_normalized_f32` (`spharm::eval`'s
-/// operations: its bits); otherwise the generic kernel, built for AVX2 +
-/// FMA where the CPU has them (the same operations, so the same bits), else the baseline
-/// build (see the module docs).
+/// [`k::l2_rows_normalized`] with rows of `N` (1, 4 or 9: `lmax` 0, 1 or 2): for rows of 9
+/// or 4 with AVX2 + FMA, the hand-written intrinsic kernels `avx2::l2_rows_normalized_f32`
+/// and `avx2::l1_rows_normalized_f32` in `f32`, the lane kernel
+/// [`l2_rows_normalized_f64_avx2`] in `f64` (`spharm::eval`'s operations: its bits);
+/// otherwise the generic kernel, built for AVX2 + FMA where the CPU has them (the same
+/// operations, so the same bits), else the baseline build (see the module docs).
 pub(crate) fn l2_rows_normalized<T: Real, const N: usize>(
     dirs: &[[T; 3]],
     out: &mut [MaybeUninit<T>],
@@ -145,9 +168,9 @@ pub(crate) fn l2_rows_normalized<T: Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if (N == 9 || N == 4)
-            && let Some((d, o)) = avx2_f32(dirs, out)
+            && let Some((d, o)) = avx2_as::<f32, T>(dirs, out)
         {
-            // SAFETY: AVX2 and FMA are available (checked by `avx2_f32`).
+            // SAFETY: AVX2 and FMA are available (checked by `avx2_as`).
             unsafe {
                 if N == 9 {
                     super::avx2::l2_rows_normalized_f32(d, o)
@@ -155,6 +178,13 @@ pub(crate) fn l2_rows_normalized<T: Real, const N: usize>(
                     super::avx2::l1_rows_normalized_f32(d, o)
                 }
             };
+            return;
+        }
+        if (N == 9 || N == 4)
+            && let Some((d, o)) = avx2_as::<f64, T>(dirs, out)
+        {
+            // SAFETY: AVX2 and FMA are available (checked by `avx2_as`).
+            unsafe { l2_rows_normalized_f64_avx2::<N>(d, o) };
             return;
         }
         #[target_feature(enable = "avx2,fma")]
@@ -169,12 +199,23 @@ pub(crate) fn l2_rows_normalized<T: Real, const N: usize>(
     k::l2_rows_normalized::<T, MaybeUninit<T>, N>(dirs, out);
 }
 
+/// Rows of `N` (4 or 9) in `f64`, four directions per step in AVX2 registers,
+/// de-interleaved and transposed by [`super::lanes::F64x4`], `1/r^2` and `1/r =
+/// sqrt(r^2) / r^2` by `vdivpd` and `vsqrtpd` in parallel: `spharm::eval`'s operations, so
+/// its bits. On the machine measured the divider is the bound, and still a third faster
+/// than the generic kernel's multiply-only `rsqrt` (four Newton steps in f64).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn l2_rows_normalized_f64_avx2<const N: usize>(dirs: &[[f64; 3]], out: &mut [MaybeUninit<f64>]) {
+    k::l2_lanes::rows_normalized::<f64, super::lanes::F64x4, MaybeUninit<f64>, N>(dirs, out);
+}
+
 /// [`k::l2_rows`]: for `f32` with AVX2 + FMA, the hand-written intrinsic kernel
 /// `avx2::l2_rows_f32` (the same bits), else the baseline build (see the module docs).
 pub(crate) fn l2_rows<T: Real>(dirs: &[[T; 3]], out: &mut [MaybeUninit<T>]) {
     #[cfg(target_arch = "x86_64")]
-    if let Some((d, o)) = avx2_f32(dirs, out) {
-        // SAFETY: AVX2 and FMA are available (checked by `avx2_f32`).
+    if let Some((d, o)) = avx2_as::<f32, T>(dirs, out) {
+        // SAFETY: AVX2 and FMA are available (checked by `avx2_as`).
         unsafe { super::avx2::l2_rows_f32(d, o) };
         return;
     }
@@ -510,12 +551,18 @@ mod tests {
         let cut = |long: &[u64], k: usize| -> Vec<u64> {
             long.chunks_exact(9).flat_map(|r| r[..k].to_vec()).collect()
         };
+        // f64: the generic kernel's rows on the baseline path; with AVX2, rows of 9 and 4
+        // come from the lane kernel (eval's form, below), rows of 1 from the generic one.
         let (a9, b9) = both(|| rows_of::<f64, 9>(&p64));
-        assert_eq!(a9, b9, "f64 rows of 9");
         let (a4, b4) = both(|| rows_of::<f64, 4>(&p64));
         let (a1, b1) = both(|| rows_of::<f64, 1>(&p64));
-        assert_eq!((&a4, &a1), (&b4, &b1), "f64 rows of 4 and 1");
-        assert_eq!((cut(&a9, 4), cut(&a9, 1)), (a4, a1), "f64 rows cut short");
+        assert_eq!(
+            (cut(&a9, 4), cut(&a9, 1)),
+            (a4, a1.clone()),
+            "f64 baseline rows cut short"
+        );
+        assert_eq!(cut(&b9, 4), b4, "f64 detected rows of 4");
+        assert_eq!(a1, b1, "f64 rows of 1");
         // f32: the generic kernel's rows on the baseline path; with AVX2, rows of 9 and 4
         // come from the intrinsic kernels, rows of 1 from the generic one.
         let (a9, b9) = both(|| rows_of::<f32, 9>(&p32));
@@ -593,6 +640,54 @@ mod tests {
         );
     }
 
+    // The f64 lane kernel (AVX2): eval's bits, rows of 4 the rows of 9 cut short, each row
+    // the same wherever it sits, and nothing written past the whole rows that fit.
+    #[test]
+    fn f64_avx2_rows_equal_eval_bit_for_bit_wherever_they_sit() {
+        if !x86::detect() {
+            std::println!("no AVX2 + FMA here: the lane kernel is not run");
+            return;
+        }
+        let pool: Vec<[f64; 3]> = normalizing_dirs()
+            .iter()
+            .map(|d| d.map(f64::from))
+            .collect();
+        fn run<const N: usize>(d: &[[f64; 3]], len: usize) -> Vec<MaybeUninit<f64>> {
+            let mut out = std::vec![MaybeUninit::new(7.0f64); len];
+            // SAFETY: the CPU has AVX2 and FMA (checked by the caller).
+            unsafe { l2_rows_normalized_f64_avx2::<N>(d, &mut out) };
+            out
+        }
+        let eval_rows = |d: &[[f64; 3]], n: usize| -> Vec<u64> {
+            let mut v = Vec::new();
+            for &d in d {
+                let mut y = [0.0f64; 9];
+                spharm::eval(2, d, &mut y).unwrap();
+                v.extend(y[..n].iter().map(|x| x.to_bits()));
+            }
+            v
+        };
+        assert_eq!(bits(&run::<9>(&pool, 9 * pool.len())), eval_rows(&pool, 9));
+        assert_eq!(bits(&run::<4>(&pool, 4 * pool.len())), eval_rows(&pool, 4));
+        for n in 0..=9 {
+            for start in [0, 3, 29] {
+                let d = &pool[start..start + n];
+                assert_eq!(bits(&run::<9>(d, 9 * n)), eval_rows(d, 9), "9, n {n}");
+                assert_eq!(bits(&run::<4>(d, 4 * n)), eval_rows(d, 4), "4, n {n}");
+                // Room for n - 1 whole rows and part of one more: that part stays as it was.
+                if n > 0 {
+                    let short = run::<9>(d, 9 * n - 1);
+                    assert_eq!(bits(&short[..9 * (n - 1)]), eval_rows(&d[..n - 1], 9));
+                    assert!(
+                        short[9 * (n - 1)..]
+                            .iter()
+                            .all(|v| unsafe { v.assume_init() } == 7.0)
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn unit_rows_equal_eval_l2_bit_for_bit_on_both_paths() {
         let pool: Vec<[f32; 3]> = dirs(40)
@@ -643,36 +738,49 @@ mod tests {
         if !x86::detect() {
             return;
         }
-        // SAFETY (every call below): the CPU has AVX2 and FMA.
-        let avx2 = |d: &[[f32; 3]]| unsafe { super::super::avx2::all_ordinary_f32(d) };
-        let good = dirs(150);
-        // Squared norms just inside and outside [2^-32, 2^32], and values that are never
-        // ordinary.
-        let edge = [
-            2.0f32.powi(-16),
-            2.0f32.powi(-16) * 0.999,
-            2.0f32.powi(16),
-            2.0f32.powi(16) * 1.001,
-        ];
-        let bad = [
-            [0.0f32, 0.0, 0.0],
-            [f32::NAN, 0.0, 1.0],
-            [0.0, f32::INFINITY, 0.0],
-            [0.0, 0.0, f32::NEG_INFINITY],
-            [1e20, 0.0, 0.0],
-            [1e-30, 0.0, 0.0],
-        ];
-        for n in [1, 7, 8, 9, 63, 64, 65, 150] {
-            assert!(avx2(&good[..n]));
-            for at in [0, n / 2, n - 1] {
-                for v in bad.iter().copied().chain(edge.map(|e| [0.0, e, 0.0])) {
-                    let mut d = good[..n].to_vec();
-                    d[at] = v;
-                    assert_eq!(avx2(&d), k::all_ordinary(&d), "n {n} at {at} {v:?}");
+        // Squared norms at, just inside and just outside [2^-STEP, 2^STEP], and values that
+        // are never ordinary, at each place in batches around the lane widths.
+        fn case<T: Real>(avx2: impl Fn(&[[T; 3]]) -> bool, step: i32, huge: f64, tiny: f64) {
+            let good: Vec<[T; 3]> = dirs(150)
+                .iter()
+                .map(|d| d.map(|c| T::from_f64(f64::from(c))))
+                .collect();
+            let e = |s: f64| T::from_f64(2.0f64.powi(step / 2) * s);
+            let edge = [
+                T::ONE / e(1.0),
+                T::ONE / e(1.0) * T::from_f64(0.999),
+                e(1.0),
+                e(1.0) * T::from_f64(1.001),
+            ];
+            let (z, one) = (T::ZERO, T::ONE);
+            let bad = [
+                [z, z, z],
+                [T::from_f64(f64::NAN), z, one],
+                [z, T::from_f64(f64::INFINITY), z],
+                [z, z, T::from_f64(f64::NEG_INFINITY)],
+                [T::from_f64(huge), z, z],
+                [T::from_f64(tiny), z, z],
+            ];
+            for n in [1, 3, 4, 5, 7, 8, 9, 63, 64, 65, 150] {
+                assert!(avx2(&good[..n]));
+                for at in [0, n / 2, n - 1] {
+                    for v in bad.iter().copied().chain(edge.map(|e| [z, e, z])) {
+                        let mut d = good[..n].to_vec();
+                        d[at] = v;
+                        assert_eq!(avx2(&d), k::all_ordinary(&d), "n {n} at {at}");
+                    }
                 }
             }
+            assert!(avx2(&[]));
         }
-        assert!(avx2(&[]));
+        // SAFETY (every call below): the CPU has AVX2 and FMA.
+        case::<f32>(
+            |d| unsafe { super::super::avx2::all_ordinary_f32(d) },
+            32,
+            1e20,
+            1e-30,
+        );
+        case::<f64>(|d| unsafe { all_ordinary_f64_avx2(d) }, 256, 1e200, 1e-200);
     }
 
     /// The tiled rows (`3 <= lmax <= TILE_LMAX`; two chunks per tile up to `SMALL_LMAX` on

@@ -117,6 +117,11 @@ impl Lane<f32> for F32x8 {
         F32x8(unsafe { _mm256_div_ps(_mm256_set1_ps(1.0), _mm256_sqrt_ps(self.0)) })
     }
     #[inline(always)]
+    fn sqrt(self) -> Self {
+        // SAFETY: as above.
+        F32x8(unsafe { _mm256_sqrt_ps(self.0) })
+    }
+    #[inline(always)]
     fn rsqrt_seed(self) -> Self {
         // SAFETY: as above. The integer subtraction wraps, as the scalar seed's does.
         F32x8(unsafe {
@@ -329,6 +334,11 @@ impl Lane<f64> for F64x4 {
     fn inv_sqrt(self) -> Self {
         // SAFETY: as above.
         F64x4(unsafe { _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(self.0)) })
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        // SAFETY: as above.
+        F64x4(unsafe { _mm256_sqrt_pd(self.0) })
     }
     #[inline(always)]
     fn rsqrt_seed(self) -> Self {
@@ -545,6 +555,10 @@ macro_rules! pair {
             #[inline(always)]
             fn inv_sqrt(self) -> Self {
                 $ty(self.0.inv_sqrt(), self.1.inv_sqrt())
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                $ty(self.0.sqrt(), self.1.sqrt())
             }
             #[inline(always)]
             fn rsqrt_seed(self) -> Self {
