@@ -208,7 +208,8 @@ fn unit_row_and_planar_batches_equal_eval_l2_bit_for_bit() {
         .map(|_| rng.unit())
         .chain(special_directions())
         .collect();
-    for n in 0..=2 * LANES + 1 {
+    // Every count to two steps of two chunks and a tail: whole steps, a lone chunk, a tail.
+    for n in 0..=4 * LANES + 1 {
         let dirs = &pool[..n];
         let mut rows = vec![7.0f64; 9 * n + 2];
         spharm::basis::eval_l2_batch(dirs, &mut rows).unwrap();

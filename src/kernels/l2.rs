@@ -377,14 +377,39 @@ pub fn l2_planes<T: Real, S: Slot<T>>(x: &[T], y: &[T], z: &[T], out: &mut [S]) 
         }
         return;
     }
-    // Whole chunks of LANES directions, each plane's slice found from one base and the
-    // plane stride: nine plane iterators would not fit in registers, and their state went
-    // through the stack at every chunk.
+    // Whole steps of two chunks of LANES directions, each plane's slice found from one base
+    // and the plane stride: nine plane iterators would not fit in registers, and their
+    // state went through the stack at every chunk. Two chunks write a whole cache line of
+    // each f32 plane at once: when `n` is a multiple of 1024 the nine planes and the three
+    // inputs fall in one set of the L1 cache, and half-written lines were evicted and read
+    // back.
     let Some(out) = out.get_mut(..9 * n) else {
         return;
     };
+    let step = 2 * LANES;
+    let pairs = n - n % step;
+    for i in (0..pairs).step_by(step) {
+        let j = i + LANES;
+        let (Some(xa), Some(ya), Some(za)) = (chunk(x, i), chunk(y, i), chunk(z, i)) else {
+            return;
+        };
+        let (Some(xb), Some(yb), Some(zb)) = (chunk(x, j), chunk(y, j), chunk(z, j)) else {
+            return;
+        };
+        let (va, vb) = (l2_lanes::<T>(xa, ya, za), l2_lanes::<T>(xb, yb, zb));
+        for (k, (a, b)) in va.into_iter().zip(vb).enumerate() {
+            if let Some((da, rest)) = out
+                .get_mut(k * n + i..)
+                .and_then(|p| p.split_first_chunk_mut::<LANES>())
+                && let Some(db) = rest.first_chunk_mut::<LANES>()
+            {
+                S::set_row(da, a);
+                S::set_row(db, b);
+            }
+        }
+    }
     let tail = n - n % LANES;
-    for i in (0..tail).step_by(LANES) {
+    for i in (pairs..tail).step_by(LANES) {
         let (Some(xc), Some(yc), Some(zc)) = (chunk(x, i), chunk(y, i), chunk(z, i)) else {
             return;
         };
