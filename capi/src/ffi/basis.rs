@@ -208,6 +208,10 @@ pub unsafe extern "C" fn spharm_eval_f32(
 /// Every direction is checked before anything is written: any zero or non-finite
 /// direction gives its error and leaves out untouched. out_len must be at least
 /// count * (lmax+1)^2.
+/// Each row equals spharm_eval_f64 at its direction, bit for bit, wherever it sits in the
+/// batch; at lmax 1 and 2 on a CPU without AVX2 and FMA (or with SPHARM_SIMD=baseline)
+/// the rows take a reciprocal square root refined by Newton steps, within 4 ulp of the
+/// band norm of spharm_eval_f64's values.
 ///
 /// # Safety
 /// dirs must point to 3*count readable doubles; out to out_len writable doubles.
